@@ -43,7 +43,10 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             let s = &st[next()];
             let kin = forward_kinematics(&model, &mut data, black_box(s)).unwrap();
-            black_box(centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY))
+            black_box(centroidal::whole_body_gravito_inertial_wrench(
+                &kin,
+                STANDARD_GRAVITY,
+            ))
         })
     });
     c.bench_function("talos/centroidal_dynamics", |b| {
@@ -74,7 +77,7 @@ fn bench(c: &mut Criterion) {
     g.throughput(Throughput::Elements(batch.len() as u64));
     g.bench_function("gravito_inertial_wrenches_4096", |b| {
         b.iter(|| {
-            centroidal::gravito_inertial_wrenches(
+            centroidal::whole_body_gravito_inertial_wrenches(
                 &model,
                 black_box(&batch),
                 STANDARD_GRAVITY,

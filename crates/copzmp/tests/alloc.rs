@@ -1,6 +1,7 @@
 //! Zero heap allocation on the per-sample paths of the theory engine, proven with a counting
 //! global allocator: every CoP, ZMP, coincidence and terrain function, on success and on the
 //! error paths, allocates nothing.
+#![allow(unsafe_code)] // a counting `GlobalAlloc` for this test binary only
 
 use copzmp::balance::{
     center_of_pressure, center_of_pressure_from_load_cells, center_of_pressure_from_pressure_field,
@@ -199,7 +200,7 @@ fn per_sample_functions_do_not_allocate() {
         ),
         (
             "coincidence",
-            allocations_in(|| coincidence(&gi.neg(), &gi, &floor, 5.0)),
+            allocations_in(|| coincidence(&-gi, &gi, &floor, 5.0)),
         ),
         (
             "pseudo_cop_zmp",

@@ -4,6 +4,7 @@
 //! `unsafe` is needed here and only here (this test binary, not the library, which forbids it):
 //! implementing `GlobalAlloc` is an `unsafe impl`. The impl only forwards to `System` and bumps
 //! a thread-local counter, so it upholds `GlobalAlloc`'s contract exactly as `System` does.
+#![allow(unsafe_code)] // a counting `GlobalAlloc` for this test binary only
 
 mod multibody;
 
@@ -79,7 +80,7 @@ fn per_sample_path_allocates_nothing() {
         let vel = kin.frame_velocity(sole);
         let g = com::center_of_mass(&kin);
         let c = centroidal::centroidal_dynamics(&kin);
-        let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+        let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
         let zmp = zero_moment_point(&gi, &floor, 5.0);
         let id = inverse_dynamics(&mut kin, STANDARD_GRAVITY);
         checksum += pose.translation.vector.x

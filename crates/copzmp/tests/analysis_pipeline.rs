@@ -2,6 +2,7 @@
 //! trials' F/T-derived CoP against the simulator's contact truth, and a counting allocator showing
 //! that the per-sample path (kinematics, contact wrenches, pipeline, CSV row, summary) allocates
 //! nothing.
+#![allow(unsafe_code)] // a counting `GlobalAlloc` for this test binary only
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

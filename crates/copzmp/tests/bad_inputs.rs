@@ -10,6 +10,7 @@
 //!   (a counting global allocator tracks the peak).
 //!
 //! All failures are collected and reported together, so one run names every broken case.
+#![allow(unsafe_code)] // a counting `GlobalAlloc` for this test binary only
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::panic::{catch_unwind, AssertUnwindSafe};

@@ -4,7 +4,7 @@
 mod multibody;
 
 use copzmp::algorithms::{centroidal, com, kinematics::forward_kinematics};
-use copzmp::balance::{zero_moment_point, STANDARD_GRAVITY};
+use copzmp::balance::{gravito_inertial_wrench, zero_moment_point, STANDARD_GRAVITY};
 use copzmp::model::{sample, BaseJoint, Data, State};
 use copzmp::spatial::{Plane, Vec3};
 use multibody::{rel_err, Case, CASES, REL_TOL, ZMP_TOL_M};
@@ -23,7 +23,7 @@ fn matches_pinocchio_centroidal_and_zmp() {
             case.fill_state(row, &model, &mut state, own_mimic);
             let kin = forward_kinematics(&model, &mut data, &state).unwrap();
             let c = centroidal::centroidal_dynamics(&kin);
-            let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+            let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
             let g = com::center_of_mass(&kin);
             let mass = case.get(row, "mass");
             assert!(
@@ -43,7 +43,13 @@ fn matches_pinocchio_centroidal_and_zmp() {
                 *w = w.max(e);
             }
             // The direct wrench and the one from the momentum are the same numbers.
-            let gi2 = c.gravito_inertial_wrench(STANDARD_GRAVITY);
+            let gi2 = gravito_inertial_wrench(
+                c.mass,
+                c.com,
+                c.com_acceleration,
+                c.angular_momentum_rate,
+                STANDARD_GRAVITY,
+            );
             assert!(rel_err(&gi.force, &gi2.force) <= REL_TOL);
             assert!(rel_err(&gi.moment, &gi2.moment) <= REL_TOL);
             let zmp = zero_moment_point(&gi, &Plane::horizontal(0.0), 5.0).unwrap();
@@ -202,7 +208,7 @@ proptest! {
         let g = com::center_of_mass(&kin);
         prop_assert!((c.com - g.position).norm() < 1e-12);
         prop_assert!((c.com_acceleration - g.acceleration).norm() < 1e-9 * g.acceleration.norm().max(1.0));
-        let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+        let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
         if let Ok(zmp) = zero_moment_point(&gi, &Plane::horizontal(0.0), 1e-3) {
             let t = copzmp::balance::tipping_moment(&gi, &zmp.point, &zmp.plane);
             prop_assert!(t.norm() < 1e-9 * gi.moment.norm().max(gi.force.norm()).max(1.0));
@@ -216,18 +222,22 @@ fn batch_matches_single_sample() {
     let states: Vec<State> = (0..200).map(|k| sample::random_state(&model, k)).collect();
     let mut out =
         vec![copzmp::spatial::Wrench::zero_at(copzmp::spatial::Point3::origin()); states.len()];
-    centroidal::gravito_inertial_wrenches(&model, &states, STANDARD_GRAVITY, &mut out).unwrap();
+    centroidal::whole_body_gravito_inertial_wrenches(&model, &states, STANDARD_GRAVITY, &mut out)
+        .unwrap();
     let mut data = Data::new(&model);
     for (s, w) in states.iter().zip(&out) {
-        let one = centroidal::gravito_inertial_wrench(
+        let one = centroidal::whole_body_gravito_inertial_wrench(
             &forward_kinematics(&model, &mut data, s).unwrap(),
             STANDARD_GRAVITY,
         );
         assert_eq!(&one, w);
     }
     let mut short = vec![copzmp::spatial::Wrench::zero_at(copzmp::spatial::Point3::origin()); 3];
-    assert!(
-        centroidal::gravito_inertial_wrenches(&model, &states, STANDARD_GRAVITY, &mut short)
-            .is_err()
-    );
+    assert!(centroidal::whole_body_gravito_inertial_wrenches(
+        &model,
+        &states,
+        STANDARD_GRAVITY,
+        &mut short
+    )
+    .is_err());
 }

@@ -45,7 +45,7 @@ proptest! {
     fn audit_measures_injected_errors(bodies in vec(body(), 1..4), pl in plane(0.5), dm in vec3(5.0), df in vec3(5.0)) {
         let (m, g, a, hd) = whole_body(&bodies);
         let gi = gravito_inertial_wrench(m, g, a, hd, STANDARD_GRAVITY);
-        let exact = gi.neg();
+        let exact = -gi;
         prop_assume!(exact.force.dot(&pl.normal) > 100.0);
         let with_moment_error = Wrench::new(exact.force, exact.moment + dm, exact.point);
         let audit = coincidence(&with_moment_error, &gi, &pl, 5.0).unwrap();

@@ -316,7 +316,7 @@ fn lab_frame_far_from_the_origin_keeps_precision() {
     let d0 = zero_moment_point(&gi0, &floor0, 5.0).unwrap();
     let d1 = zero_moment_point(&gi1, &floor1, 5.0).unwrap();
     assert!((d1.point - moved(d0.point)).norm() < FAR_AGREEMENT_M);
-    let audit = coincidence(&gi1.neg(), &gi1, &floor1, 5.0).unwrap();
+    let audit = coincidence(&-gi1, &gi1, &floor1, 5.0).unwrap();
     assert!(audit.distance < FAR_AGREEMENT_M);
     let e0 = zero_moment_point_horizontal(
         65.0,

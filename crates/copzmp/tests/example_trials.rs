@@ -23,7 +23,7 @@
 //! The bounds are the residuals measured on the committed files (run with `--nocapture` to see
 //! them), rounded up; where they come from is explained in `docs/examples.md`.
 
-use copzmp::algorithms::centroidal::gravito_inertial_wrench;
+use copzmp::algorithms::centroidal::whole_body_gravito_inertial_wrench;
 use copzmp::algorithms::kinematics::forward_kinematics;
 use copzmp::algorithms::kinematics::Kinematics;
 use copzmp::balance::{
@@ -389,7 +389,7 @@ fn check_trial(name: &str) {
                 cop_quiet[k].add(e);
             }
         }
-        let gi = gravito_inertial_wrench(&kin, GRAVITY);
+        let gi = whole_body_gravito_inertial_wrench(&kin, GRAVITY);
         if let (Ok(z), Ok(c)) = (
             zero_moment_point(&gi, &floor, DEFAULT_MIN_NORMAL_FORCE),
             center_of_pressure(&total_truth, &floor, DEFAULT_MIN_NORMAL_FORCE),
@@ -548,7 +548,7 @@ fn check_uneven_terrain(name: &str, expected: TerrainCase) {
                 &p.cop.point,
                 &p.cop.plane.normal.into_inner(),
             ));
-            let gi = gravito_inertial_wrench(&kin, GRAVITY);
+            let gi = whole_body_gravito_inertial_wrench(&kin, GRAVITY);
             let z = zero_moment_point(&gi, &p.cop.plane, DEFAULT_MIN_NORMAL_FORCE)
                 .expect("model ZMP on the virtual plane");
             vs_model.add((z.point - p.cop.point).norm());

@@ -151,7 +151,7 @@ fn pseudo_zmp_coincides_with_the_pseudo_cop() {
     // M^gi = −M^c), is the pseudo-CoP.
     let (a, b) = two_plane_stance();
     let c = pseudo_cop_zmp(&a, &b, 5.0).unwrap();
-    let gi = a.wrench.plus(&b.wrench).neg();
+    let gi = -a.wrench.plus(&b.wrench);
     let d = zero_moment_point(&gi, &c.cop.plane, 5.0).unwrap();
     assert!((d.point - c.cop.point).norm() < EXACT);
 }

@@ -58,7 +58,7 @@ fn base_plus_gravito_inertial_is_zero(
     let state = sample::random_state(&model, state_seed);
     let mut data = Data::new(&model);
     let mut kin = forward_kinematics(&model, &mut data, &state).unwrap();
-    let gi = centroidal::gravito_inertial_wrench(&kin, gravity);
+    let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, gravity);
     let base = inverse_dynamics(&mut kin, gravity).base_wrench;
     let sum = base.plus(&gi);
     let scale = base
@@ -89,7 +89,7 @@ fn talos_base_wrench_is_minus_gravito_inertial() {
     for row in 0..case.rows.len() {
         case.fill_state(row, &model, &mut state, false);
         let mut kin = forward_kinematics(&model, &mut data, &state).unwrap();
-        let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+        let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
         let base = inverse_dynamics(&mut kin, STANDARD_GRAVITY).base_wrench;
         let sum = base.plus(&gi);
         assert!(sum.force.norm() < 1e-12 * gi.force.norm());

@@ -1,12 +1,13 @@
 //! Segment model: validation of `segments.toml`, segment motion files, and the whole-body
 //! quantities (free fall, spinning bodies, a two-body hand computation, rigid assemblies).
+#![allow(unsafe_code)] // a counting `GlobalAlloc` for this test binary only
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
 use copzmp::algorithms::differentiate::Scheme;
 use copzmp::algorithms::zmp_series::{zmp_series_of_segments, ZmpOptions};
-use copzmp::balance::{Undefined, STANDARD_GRAVITY};
+use copzmp::balance::{gravito_inertial_wrench, Undefined, STANDARD_GRAVITY};
 use copzmp::io::table::Table;
 use copzmp::model::segments::{
     InertiaProblem, Segment, SegmentError, SegmentModel, SegmentMotion, SegmentState,
@@ -80,7 +81,13 @@ fn a_body_in_free_fall_has_zero_gravito_inertial_wrench_and_no_zmp() {
     let mo = motion(&m, &csv, Scheme::CentralDifference).unwrap();
     for i in 0..mo.len() {
         let c = m.centroidal(mo.sample(i)).unwrap();
-        let gi = c.gravito_inertial_wrench(STANDARD_GRAVITY);
+        let gi = gravito_inertial_wrench(
+            c.mass,
+            c.com,
+            c.com_acceleration,
+            c.angular_momentum_rate,
+            STANDARD_GRAVITY,
+        );
         // 12.5 kg · (a error ~1e-10 m/s² from round-off of positions printed to 17 digits / h²).
         assert!(gi.force.norm() < 1e-6, "sample {i}: R^gi = {}", gi.force);
         // M^gi = −I ω̇ (spherical inertia): ω̇ from quaternion differences, error ≤ ~h²|ω|⁴ ≈ 4e-4
@@ -164,7 +171,13 @@ fn two_bodies_agree_with_a_hand_computation() {
         c.angular_momentum_rate
     );
     // The gravito-inertial wrench about G: R = m g − m a_G, M = −dH_G (eqs. 8–9).
-    let gi = c.gravito_inertial_wrench(STANDARD_GRAVITY);
+    let gi = gravito_inertial_wrench(
+        c.mass,
+        c.com,
+        c.com_acceleration,
+        c.angular_momentum_rate,
+        STANDARD_GRAVITY,
+    );
     assert!((gi.force - Vec3::new(-2.0, 0.0, -8.0 * 9.81 - 12.0)).norm() < 1e-12);
     assert!((gi.moment - Vec3::new(-0.1, 1.2, 0.0)).norm() < 1e-14);
     // ZMP on z = 0, eq. (20) by hand: M_O = M_G + R × GO, O = (0.3, 0, 0); D = O + n × M_O / R·n.
@@ -560,8 +573,20 @@ fn segments_posed_by_the_model_kinematics_agree_with_the_urdf_path() {
                 c.angular_momentum_rate,
                 reference.angular_momentum_rate
             );
-            let a = c.gravito_inertial_wrench(STANDARD_GRAVITY);
-            let b = reference.gravito_inertial_wrench(STANDARD_GRAVITY);
+            let a = gravito_inertial_wrench(
+                c.mass,
+                c.com,
+                c.com_acceleration,
+                c.angular_momentum_rate,
+                STANDARD_GRAVITY,
+            );
+            let b = gravito_inertial_wrench(
+                reference.mass,
+                reference.com,
+                reference.com_acceleration,
+                reference.angular_momentum_rate,
+                STANDARD_GRAVITY,
+            );
             assert!(close(a.force, b.force) && close(a.moment_at(&b.point), b.moment));
             // The test is not vacuous: the motion is dynamic.
             assert!(reference.angular_momentum_rate.norm() > 1e-3);

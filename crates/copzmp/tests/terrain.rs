@@ -5,7 +5,7 @@
 mod common;
 
 use common::{
-    contact_at, from_plane_2d, tilted_normal, vec3, SplitMix, DIFFERENT, DIRECTION, POINT_M,
+    contact_at, from_plane_2d, tilted_normal, vec3, SampleRng, DIFFERENT, DIRECTION, POINT_M,
     RESIDUAL,
 };
 use copzmp::balance::{
@@ -54,7 +54,7 @@ fn foot(plane: &Plane, xy: [f64; 2], fz: f64, friction: Vec3, mz: f64) -> PlaneC
 
 /// A random two-plane stance: Π1 and Π2 with normals within 0.5 rad of `+z` and at least
 /// `min_angle` apart, the feet 10–30 cm either side of the sagittal plane.
-fn random_stance(rng: &mut SplitMix, mu: f64, min_angle: f64) -> (PlaneContact, PlaneContact) {
+fn random_stance(rng: &mut SampleRng, mu: f64, min_angle: f64) -> (PlaneContact, PlaneContact) {
     loop {
         let n1 = tilted_normal(rng.uniform(0.0, 0.5), rng.uniform(0.0, 6.3));
         let n2 = tilted_normal(rng.uniform(0.0, 0.5), rng.uniform(0.0, 6.3));
@@ -98,7 +98,7 @@ fn pressure(c: &PlaneContact) -> f64 {
 
 #[test]
 fn pseudo_cop_zmp_moment_is_along_the_virtual_normal() {
-    let mut rng = SplitMix(25);
+    let mut rng = SampleRng::new(25);
     let mut checked = 0;
     for _ in 0..2000 {
         let (c1, c2) = random_stance(&mut rng, 0.5, 0.02);
@@ -128,7 +128,7 @@ fn pseudo_cop_zmp_moment_is_along_the_virtual_normal() {
 
 #[test]
 fn honda_virtual_zmp_generally_violates_the_condition() {
-    let mut rng = SplitMix(23);
+    let mut rng = SampleRng::new(23);
     let cases = 2000;
     let mut violations = 0;
     for _ in 0..cases {
@@ -231,7 +231,7 @@ fn local_coordinates(c: &PlaneContact, line: &Line) -> (f64, f64, Point3) {
 /// `f_i^u = R_i^f·u`, `f_i^v = R_i^f·v_i` its friction components.
 #[test]
 fn appendix_iii_decomposition_matches_the_derivation() {
-    let mut rng = SplitMix(31);
+    let mut rng = SampleRng::new(31);
     for case in 0..2000 {
         let mu = if case % 2 == 0 { 0.0 } else { 0.5 };
         let (c1, c2) = random_stance(&mut rng, mu, 0.05);
@@ -278,7 +278,7 @@ fn appendix_iii_decomposition_matches_the_derivation() {
 /// does not hold, and (33) fails for other weights and for the normalised `α_i` of eq. (26).
 #[test]
 fn appendix_iii_claims_32_33() {
-    let mut rng = SplitMix(33);
+    let mut rng = SampleRng::new(33);
     let cases = 1000;
     let (mut fails_32, mut fails_33_other, mut fails_33_normalised) = (0, 0, 0);
     for _ in 0..cases {
@@ -339,7 +339,7 @@ fn appendix_iii_claims_32_33() {
 /// pressure weights is (33), checked above, and out-of-plane friction moves the point out.
 #[test]
 fn appendix_iii_two_dimensional_case() {
-    let mut rng = SplitMix(2);
+    let mut rng = SampleRng::new(2);
     for _ in 0..1000 {
         // Sagittal plane y = y0; both planes are tilted about the y axis, so their intersection
         // line is along y (u = ±y) and the sagittal plane is perpendicular to it.
@@ -367,7 +367,7 @@ fn appendix_iii_two_dimensional_case() {
             let z = pl.point.z - (x - pl.point.x) * n.x / n.z;
             Point3::new(x, y0, z)
         };
-        let in_plane_friction = |rng: &mut SplitMix, pl: &Plane, fz: f64| {
+        let in_plane_friction = |rng: &mut SampleRng, pl: &Plane, fz: f64| {
             let along = pl.normal.cross(&Vec3::y());
             along * rng.uniform(-0.4, 0.4) * fz
         };
@@ -446,7 +446,7 @@ fn appendix_iii_two_dimensional_case() {
 /// same side of the switch.
 #[test]
 fn switch_at_parallel_planes_tolerance_is_continuous() {
-    let mut rng = SplitMix(34);
+    let mut rng = SampleRng::new(34);
     let tol = PARALLEL_PLANES_TOLERANCE_RAD;
     let mut max_jump: f64 = 0.0;
     for case in 0..200 {
@@ -506,7 +506,7 @@ fn switch_at_coplanar_tolerance_is_continuous() {
 /// outside `[0, 1]` rejected.
 #[test]
 fn virtual_plane_contains_the_intersection_line() {
-    let mut rng = SplitMix(26);
+    let mut rng = SampleRng::new(26);
     for _ in 0..500 {
         let (c1, c2) = random_stance(&mut rng, 0.0, 0.05);
         let alpha2 = rng.uniform(0.0, 1.0);

@@ -3,7 +3,7 @@
 mod common;
 
 use common::{
-    body, plane, point, tilted_normal, whole_body, Body, SplitMix, POINT_M, REL_TOL, RESIDUAL,
+    body, plane, point, tilted_normal, whole_body, Body, SampleRng, POINT_M, REL_TOL, RESIDUAL,
 };
 use copzmp::balance::{
     gravito_inertial_wrench, tipping_moment, zero_moment_point, zero_moment_point_horizontal,
@@ -97,7 +97,7 @@ proptest! {
 /// where the two planes meet: a measure-zero event, so the expected fraction is 100 %.)
 #[test]
 fn eq21_differs_from_eq20_on_tilted_planes() {
-    let mut rng = SplitMix(20);
+    let mut rng = SampleRng::new(20);
     let cases = 2000;
     let (mut differ, mut tipping) = (0, 0);
     for _ in 0..cases {

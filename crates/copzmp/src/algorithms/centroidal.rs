@@ -12,7 +12,7 @@
 //! (`dH_G = dH_O0 − O_0G × m a_G`), so one pass suffices.
 
 use super::kinematics::{forward_kinematics, Kinematics};
-use crate::balance::gravito_inertial_wrench as gi_from_parts;
+use crate::balance::gravito_inertial_wrench;
 use crate::model::{Data, Model, State, StateError};
 use crate::spatial::{Point3, Vec3, Wrench};
 
@@ -49,29 +49,6 @@ impl CentroidalDynamics {
     /// ```
     pub fn mass_times_com_acceleration(&self) -> Vec3 {
         self.com_acceleration * self.mass
-    }
-
-    /// Eqs. (8)–(9): `R^gi = m g − m a_G`, `M^gi_G = −dH_G/dt`, about the CoM.
-    ///
-    /// * `gravity` — m/s², world (e.g. [`crate::balance::STANDARD_GRAVITY`]).
-    /// ```
-    /// use copzmp::algorithms::{centroidal::centroidal_dynamics, kinematics::forward_kinematics};
-    /// use copzmp::model::{sample, BaseJoint, Data};
-    /// let model = sample::random_model(5, 8, BaseJoint::Floating);
-    /// let state = sample::random_state(&model, 2);
-    /// let mut data = Data::new(&model);
-    /// let c = centroidal_dynamics(&forward_kinematics(&model, &mut data, &state).unwrap());
-    /// let gi = c.gravito_inertial_wrench(copzmp::balance::STANDARD_GRAVITY);
-    /// assert_eq!(gi.moment, -c.angular_momentum_rate);
-    /// ```
-    pub fn gravito_inertial_wrench(&self, gravity: Vec3) -> Wrench {
-        gi_from_parts(
-            self.mass,
-            self.com,
-            self.com_acceleration,
-            self.angular_momentum_rate,
-            gravity,
-        )
     }
 }
 
@@ -137,12 +114,12 @@ pub fn centroidal_dynamics(kin: &Kinematics<'_>) -> CentroidalDynamics {
 /// let mut data = Data::new(&model);
 /// let state = State::new(&model); // at rest: the ZMP is below the CoM
 /// let kin = forward_kinematics(&model, &mut data, &state).unwrap();
-/// let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+/// let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
 /// let zmp = zero_moment_point(&gi, &Plane::horizontal(-2.0), 5.0).unwrap();
 /// assert!((zmp.point.x - gi.point.x).abs() < 1e-12);
 /// ```
 #[doc(alias = "ZMP")]
-pub fn gravito_inertial_wrench(kin: &Kinematics<'_>, gravity: Vec3) -> Wrench {
+pub fn whole_body_gravito_inertial_wrench(kin: &Kinematics<'_>, gravity: Vec3) -> Wrench {
     let consts = &kin.model.consts;
     let motion = &kin.data.motion;
     let p0 = motion[0].pos;
@@ -162,24 +139,24 @@ pub fn gravito_inertial_wrench(kin: &Kinematics<'_>, gravity: Vec3) -> Wrench {
     let m = kin.model.total_mass;
     let og = sx / m;
     let dh_g = dh0 - og.cross(&sa);
-    gi_from_parts(m, Point3::from(p0 + og), sa / m, dh_g, gravity) // eqs. (8), (9)
+    gravito_inertial_wrench(m, Point3::from(p0 + og), sa / m, dh_g, gravity) // eqs. (8), (9)
 }
 
-/// [`gravito_inertial_wrench`] of many samples, in parallel over the cores (rayon; one [`Data`]
+/// [`whole_body_gravito_inertial_wrench`] of many samples, in parallel over the cores (rayon; one [`Data`]
 /// per worker, none per sample). `out[k]` receives the wrench of `states[k]`.
 ///
 /// ```
-/// use copzmp::algorithms::centroidal::gravito_inertial_wrenches;
+/// use copzmp::algorithms::centroidal::whole_body_gravito_inertial_wrenches;
 /// use copzmp::balance::STANDARD_GRAVITY;
 /// use copzmp::model::{sample, BaseJoint};
 /// use copzmp::spatial::Wrench;
 /// let model = sample::random_model(5, 8, BaseJoint::Floating);
 /// let states: Vec<_> = (0..64).map(|k| sample::random_state(&model, k)).collect();
 /// let mut out = vec![Wrench::zero_at(copzmp::spatial::Point3::origin()); states.len()];
-/// gravito_inertial_wrenches(&model, &states, STANDARD_GRAVITY, &mut out).unwrap();
+/// whole_body_gravito_inertial_wrenches(&model, &states, STANDARD_GRAVITY, &mut out).unwrap();
 /// assert!(out.iter().all(|w| w.is_finite()));
 /// ```
-pub fn gravito_inertial_wrenches(
+pub fn whole_body_gravito_inertial_wrenches(
     model: &Model,
     states: &[State],
     gravity: Vec3,
@@ -196,7 +173,7 @@ pub fn gravito_inertial_wrenches(
         || Data::new(model),
         |data, (state, o)| {
             let kin = forward_kinematics(model, data, state)?;
-            *o = gravito_inertial_wrench(&kin, gravity);
+            *o = whole_body_gravito_inertial_wrench(&kin, gravity);
             Ok(())
         },
     )

@@ -34,7 +34,7 @@ pub struct InverseDynamics<'a> {
 /// let state = sample::random_state(&model, 4);
 /// let mut data = Data::new(&model);
 /// let mut kin = forward_kinematics(&model, &mut data, &state).unwrap();
-/// let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+/// let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
 /// let id = inverse_dynamics(&mut kin, STANDARD_GRAVITY);
 /// let sum = id.base_wrench.plus(&gi); // Section III-B: base wrench = −gravito-inertial wrench
 /// assert!(sum.force.norm() < 1e-9 && sum.moment.norm() < 1e-9);

@@ -10,7 +10,8 @@ use std::io::{self, Write};
 use crate::algorithms::centroidal::{centroidal_dynamics, CentroidalDynamics};
 use crate::algorithms::kinematics::forward_kinematics;
 use crate::balance::{
-    zero_moment_point, Undefined, ZeroMomentPoint, DEFAULT_MIN_NORMAL_FORCE, STANDARD_GRAVITY,
+    gravito_inertial_wrench, zero_moment_point, Undefined, ZeroMomentPoint,
+    DEFAULT_MIN_NORMAL_FORCE, STANDARD_GRAVITY,
 };
 use crate::io::motion::Motion;
 use crate::model::segments::{SegmentError, SegmentModel, SegmentMotion};
@@ -81,7 +82,13 @@ impl ZmpSample {
     /// assert!((s.zmp.unwrap().point - Point3::new(0.1, 0.0, 0.0)).norm() < 1e-12);
     /// ```
     pub fn new(time: f64, centroidal: CentroidalDynamics, options: &ZmpOptions) -> Self {
-        let gi = centroidal.gravito_inertial_wrench(options.gravity);
+        let gi = gravito_inertial_wrench(
+            centroidal.mass,
+            centroidal.com,
+            centroidal.com_acceleration,
+            centroidal.angular_momentum_rate,
+            options.gravity,
+        );
         Self {
             time,
             centroidal,

@@ -736,7 +736,7 @@ impl Recording {
                 ws.sensors[c] = Some((pose, foot));
             }
         }
-        let gi = centroidal::gravito_inertial_wrench(&kin, gravity); // eqs. (8)–(9)
+        let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, gravity); // eqs. (8)–(9)
         if gi.is_finite() {
             Ok(gi)
         } else {
@@ -849,7 +849,13 @@ impl Recording {
                 let c = model
                     .centroidal(motion.sample(sample))
                     .map_err(|_| Status::NonFinite)?;
-                let gi = c.gravito_inertial_wrench(*gravity); // eqs. (8)–(9)
+                let gi = gravito_inertial_wrench(
+                    c.mass,
+                    c.com,
+                    c.com_acceleration,
+                    c.angular_momentum_rate,
+                    *gravity,
+                ); // eqs. (8)–(9)
                 if gi.is_finite() {
                     Ok(gi)
                 } else {

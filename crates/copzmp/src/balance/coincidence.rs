@@ -28,7 +28,7 @@ pub struct Coincidence {
 /// use copzmp::balance::{coincidence, gravito_inertial_wrench, STANDARD_GRAVITY};
 /// use copzmp::spatial::{Plane, Point3, Vec3};
 /// let gi = gravito_inertial_wrench(50.0, Point3::new(0.0, 0.0, 0.9), Vec3::new(0.5, 0.0, 0.0), Vec3::zeros(), STANDARD_GRAVITY);
-/// let contact = gi.neg(); // Newton–Euler holds exactly
+/// let contact = -gi; // Newton–Euler holds exactly
 /// let audit = coincidence(&contact, &gi, &Plane::horizontal(0.0), 5.0).unwrap();
 /// assert!(audit.distance < 1e-12);
 /// assert!(audit.force_residual.norm() < 1e-12);

@@ -6,9 +6,9 @@
 //! the sensor origin in N·m, both in the sensor frame. When the foot stands still the reading is
 //! the ground reaction minus the weight of what is below the sensor.
 
-use super::{sole_plane, ContactError};
+use super::ContactError;
 use crate::balance::{center_of_pressure, gravito_inertial_wrench, CenterOfPressure};
-use crate::spatial::{Point3, Pose, Vec3, Wrench};
+use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
 use nalgebra::Matrix3;
 
 /// One reading of a 6-axis F/T sensor: force (N) and torque about the sensor origin (N·m), sensor
@@ -297,7 +297,7 @@ impl FtSensor {
             }
         };
         let gi_below = gravito_inertial_wrench(below.mass, com, a_g, h_dot, gravity); // eqs. (8)–(9)
-        w_reading.plus(&gi_below.neg())
+        w_reading.plus(&-gi_below)
     }
 
     /// The CoP of this foot on its sole plane (eq. 13 applied to [`FtSensor::contact_wrench`]).
@@ -329,7 +329,7 @@ impl FtSensor {
         let w = self.contact_wrench(reading, world_from_sensor, gravity, motion);
         Ok(center_of_pressure(
             &w,
-            &sole_plane(&world_from_sole),
+            &Plane::from_frame_z(&world_from_sole),
             min_normal_force,
         )?)
     }

@@ -2,9 +2,9 @@
 //! measuring the whole force, giving the same per-contact result as the theory engine (CoP,
 //! normal force, friction force, free moment).
 
-use super::{sole_plane, ContactError};
+use super::ContactError;
 use crate::balance::{center_of_pressure_from_load_cells, CenterOfPressure, LoadCell};
-use crate::spatial::{Point3, Pose, Vec3, Wrench};
+use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
 
 /// `N` load cells in a sole, with their linear calibration `force = gain · (raw − offset)`.
 ///
@@ -127,7 +127,7 @@ impl<const N: usize> LoadCells<N> {
         });
         Ok(center_of_pressure_from_load_cells(
             &cells,
-            &sole_plane(world_from_sole),
+            &Plane::from_frame_z(world_from_sole),
             min_normal_force,
         )?)
     }
@@ -156,7 +156,7 @@ impl<const N: usize> LoadCells<N> {
         });
         Ok(center_of_pressure_from_load_cells(
             &cells,
-            &sole_plane(world_from_sole),
+            &Plane::from_frame_z(world_from_sole),
             min_normal_force,
         )?)
     }

@@ -19,7 +19,6 @@ pub mod load_cells;
 pub mod pressure_array;
 
 use crate::balance::Undefined;
-use crate::spatial::{Plane, Pose, UnitVec3, Vec3};
 
 /// Errors of the contact sensor models: a reading that does not fit the sensor, a bad
 /// calibration, or a contact point that cannot be computed.
@@ -62,22 +61,5 @@ impl ContactError {
             ContactError::Calibration { .. } => "bad_calibration",
             ContactError::Undefined(u) => u.code(),
         }
-    }
-}
-
-/// The sole plane of a foot: through the sole frame's origin, normal its `z` axis (pointing out
-/// of the ground, toward the foot, eq. 1), world frame.
-///
-/// ```
-/// use copzmp::contact::sole_plane;
-/// use copzmp::spatial::{Pose, Vec3};
-/// let p = sole_plane(&Pose::translation(0.1, 0.0, 0.02));
-/// assert_eq!(p.normal.into_inner(), Vec3::z());
-/// assert_eq!(p.point.z, 0.02);
-/// ```
-pub fn sole_plane(world_from_sole: &Pose) -> Plane {
-    Plane {
-        point: world_from_sole.translation.vector.into(),
-        normal: UnitVec3::new_unchecked(world_from_sole.rotation * Vec3::z()),
     }
 }

@@ -1,8 +1,8 @@
 //! A pressure array (insole, pressure mat): a regular grid of cells of known area.
 
-use super::{sole_plane, ContactError};
+use super::ContactError;
 use crate::balance::{center_of_pressure, CenterOfPressure};
-use crate::spatial::{Point3, Pose, Vec3, Wrench};
+use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
 
 /// A `rows × cols` grid of pressure cells on the sole plane. Cell `(r, c)` is centred at
 /// `first_cell_in_sole + (c · pitch[0], r · pitch[1], 0)` in the sole frame; readings are given row
@@ -150,7 +150,7 @@ impl PressureArray {
         let w = self.contact_wrench(pressures, world_from_sole)?;
         Ok(center_of_pressure(
             &w,
-            &sole_plane(world_from_sole),
+            &Plane::from_frame_z(world_from_sole),
             min_normal_force,
         )?)
     }

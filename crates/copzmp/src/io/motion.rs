@@ -503,7 +503,7 @@ impl Motion {
     }
 
     /// Every sample as a [`State`] (for the batch algorithms, e.g.
-    /// [`crate::algorithms::centroidal::gravito_inertial_wrenches`]).
+    /// [`crate::algorithms::centroidal::whole_body_gravito_inertial_wrenches`]).
     ///
     /// ```
     /// use copzmp::algorithms::differentiate::Scheme;

@@ -16,7 +16,7 @@
 //! state.positions_mut()[0] = 0.3;        // coordinate order: model.joint_names()
 //!
 //! let kin = kinematics::forward_kinematics(&model, &mut data, &state).unwrap();
-//! let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY); // eqs. (8)-(9)
+//! let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY); // eqs. (8)-(9)
 //! let zmp = zero_moment_point(&gi, &Plane::horizontal(0.0), 5.0).unwrap(); // eq. (20)
 //! assert!(zmp.point.z.abs() < 1e-12);
 //! ```

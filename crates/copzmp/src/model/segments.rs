@@ -458,7 +458,7 @@ impl SegmentModel {
     ///   `a_G` vanish because `Σ mᵢ (cᵢ − G) = 0` and `d/dt (Iᵢʷ) ωᵢ = ωᵢ × Iᵢʷ ωᵢ` (Euler).
     ///
     /// Also the momentum: `m v_G = Σ mᵢ vᵢ` and `H_G = Σ [Iᵢʷ ωᵢ + (cᵢ − G) × mᵢ vᵢ]`.
-    /// These feed eqs. (8)–(9) ([`CentroidalDynamics::gravito_inertial_wrench`]).
+    /// These feed eqs. (8)–(9) ([`crate::balance::gravito_inertial_wrench`]).
     ///
     /// ```
     /// use copzmp::model::segments::{SegmentModel, SegmentState};

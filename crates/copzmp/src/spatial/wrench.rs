@@ -125,19 +125,6 @@ impl Wrench {
             .fold(Self::zero_at(point), |acc, w| acc.plus(w))
     }
 
-    /// The opposite wrench `-w` (same point). Eqs. (18)–(19): contact = −gravito-inertial.
-    ///
-    /// ```
-    /// use copzmp::spatial::{Point3, Vec3, Wrench};
-    /// let w = Wrench::new(Vec3::z(), Vec3::x(), Point3::origin());
-    /// let s = w.plus(&w.neg());
-    /// assert_eq!((s.force, s.moment), (Vec3::zeros(), Vec3::zeros()));
-    /// ```
-    #[inline]
-    pub fn neg(&self) -> Self {
-        Self::new(-self.force, -self.moment, self.point)
-    }
-
     /// Change of frame: `a_from_b.transform_wrench(w_in_b)` gives the same wrench in frame `a`
     /// (force and moment rotated, point mapped).
     ///
@@ -260,9 +247,17 @@ impl Wrench {
     }
 }
 
+/// The opposite wrench `-w` (same point). Eqs. (18)–(19): contact = −gravito-inertial.
+///
+/// ```
+/// use copzmp::spatial::{Point3, Vec3, Wrench};
+/// let w = Wrench::new(Vec3::z(), Vec3::x(), Point3::origin());
+/// let s = w.plus(&-w);
+/// assert_eq!((s.force, s.moment), (Vec3::zeros(), Vec3::zeros()));
+/// ```
 impl core::ops::Neg for Wrench {
     type Output = Wrench;
-    /// `-w`, same as [`Wrench::neg`].
+    /// `-w`: force and moment negated, same point.
     #[inline]
     fn neg(self) -> Wrench {
         Wrench::new(-self.force, -self.moment, self.point)

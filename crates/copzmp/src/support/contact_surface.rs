@@ -65,7 +65,7 @@ impl FrictionPyramid {
 /// Errors of the contact constructors.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[non_exhaustive]
-pub enum ContactError {
+pub enum ContactSurfaceError {
     /// A contact polygon with no vertex, or more than [`MAX_CONTACT_VERTICES`].
     #[error("a contact surface needs 1 to {max} vertices, {count} were given")]
     VertexCount {
@@ -150,17 +150,17 @@ impl WrenchGenerator {
     }
 }
 
-fn check_friction(mu: f64) -> Result<(), ContactError> {
+fn check_friction(mu: f64) -> Result<(), ContactSurfaceError> {
     if !(mu.is_finite() && mu >= 0.0) {
-        return Err(ContactError::BadFriction { mu });
+        return Err(ContactSurfaceError::BadFriction { mu });
     }
     Ok(())
 }
 
-fn check_pose(p: &Pose) -> Result<(), ContactError> {
+fn check_pose(p: &Pose) -> Result<(), ContactSurfaceError> {
     let q = p.rotation.coords;
     if !(is_finite3(&p.translation.vector) && q.iter().all(|c| c.is_finite())) {
-        return Err(ContactError::NonFinite {
+        return Err(ContactSurfaceError::NonFinite {
             what: "contact pose",
         });
     }
@@ -182,12 +182,12 @@ impl ContactSurface {
         half_length: f64,
         half_width: f64,
         friction: f64,
-    ) -> Result<Self, ContactError> {
+    ) -> Result<Self, ContactSurfaceError> {
         if !(half_length.is_finite() && half_width.is_finite())
             || half_length < 0.0
             || half_width < 0.0
         {
-            return Err(ContactError::BadSize {
+            return Err(ContactSurfaceError::BadSize {
                 half_length,
                 half_width,
             });
@@ -220,9 +220,9 @@ impl ContactSurface {
         world_from_contact: Pose,
         vertices: &[Point2],
         friction: f64,
-    ) -> Result<Self, ContactError> {
+    ) -> Result<Self, ContactSurfaceError> {
         if vertices.is_empty() || vertices.len() > MAX_CONTACT_VERTICES {
-            return Err(ContactError::VertexCount {
+            return Err(ContactSurfaceError::VertexCount {
                 count: vertices.len(),
                 max: MAX_CONTACT_VERTICES,
             });
@@ -232,7 +232,7 @@ impl ContactSurface {
         let mut v = [Point2::origin(); MAX_CONTACT_VERTICES];
         for (dst, src) in v.iter_mut().zip(vertices) {
             if !(src.x.is_finite() && src.y.is_finite()) {
-                return Err(ContactError::NonFinite {
+                return Err(ContactSurfaceError::NonFinite {
                     what: "contact vertex",
                 });
             }
@@ -257,9 +257,9 @@ impl ContactSurface {
     ///     .with_torsional_friction(0.01).unwrap();
     /// assert_eq!(tip.wrench_generators(FrictionPyramid::Inner).count(), 8);
     /// ```
-    pub fn with_torsional_friction(mut self, mu_torsion: f64) -> Result<Self, ContactError> {
+    pub fn with_torsional_friction(mut self, mu_torsion: f64) -> Result<Self, ContactSurfaceError> {
         if !(mu_torsion.is_finite() && mu_torsion >= 0.0) {
-            return Err(ContactError::BadTorsionalFriction { mu: mu_torsion });
+            return Err(ContactSurfaceError::BadTorsionalFriction { mu: mu_torsion });
         }
         self.torsional_friction = Some(mu_torsion);
         Ok(self)
@@ -273,7 +273,7 @@ impl ContactSurface {
     /// let s = ContactSurface::rectangle(Pose::identity(), 0.1, 0.05, 0.7).unwrap();
     /// assert_eq!(s.with_friction(0.3).unwrap().friction, 0.3);
     /// ```
-    pub fn with_friction(mut self, friction: f64) -> Result<Self, ContactError> {
+    pub fn with_friction(mut self, friction: f64) -> Result<Self, ContactSurfaceError> {
         check_friction(friction)?;
         self.friction = friction;
         Ok(self)

@@ -13,7 +13,7 @@ mod svg;
 mod zmp_area;
 
 pub use contact_surface::{
-    ContactError, ContactSurface, FrictionPyramid, WrenchGenerator, MAX_CONTACT_VERTICES,
+    ContactSurface, ContactSurfaceError, FrictionPyramid, WrenchGenerator, MAX_CONTACT_VERTICES,
 };
 pub use polygon::{
     support_polygon_of_contacts, Margin, PlaneFrame, Point2, PolygonError, SupportPolygon, Vec2,

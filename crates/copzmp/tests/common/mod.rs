@@ -164,33 +164,10 @@ fn segment_distance(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> f64 {
     ((ap[0] - t * ab[0]).powi(2) + (ap[1] - t * ab[1]).powi(2)).sqrt()
 }
 
-/// SplitMix64: a tiny seeded generator for the tests that count a *fraction* of random cases
-/// (proptest shrinks failures of a property; a fraction is not a property of one case).
-pub struct SplitMix(pub u64);
-
-impl SplitMix {
-    /// Next raw 64-bit value.
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-    /// Uniform in `[lo, hi)`.
-    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        let u = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
-        lo + (hi - lo) * u
-    }
-    /// A vector with components uniform in `[-s, s)`.
-    pub fn vec3(&mut self, s: f64) -> Vec3 {
-        Vec3::new(
-            self.uniform(-s, s),
-            self.uniform(-s, s),
-            self.uniform(-s, s),
-        )
-    }
-}
+/// The tests that count a *fraction* of random cases (proptest shrinks failures of a property; a
+/// fraction is not a property of one case) draw from the library's seeded SplitMix64 generator.
+#[allow(unused_imports)] // not every test binary that includes this module draws random cases
+pub use copzmp::model::sample::SampleRng;
 
 /// One rigid body of a random multibody system, with its motion at one instant (world frame).
 #[derive(Debug, Clone, Copy)]
