@@ -386,6 +386,19 @@ def segments_cases():
          seg.format(n="thigh", m="nan", i=good_i))
 
 
+def stance_cases():
+    good = ('[stance]\ncom_height = 0.9\n[[contact]]\nname = "left"\nposition = [0, 0.1, 0]\n'
+            'half_length = 0.1\nhalf_width = 0.05\nfriction = 0.7\n')
+    case("stance/syntax_error.toml", "stance", "Toml", "syntax_error.toml", "[stance\n")
+    case("stance/unknown_key.toml", "stance", "Toml", "unknown_key.toml", good.replace("friction", "frition"))
+    case("stance/no_contact.toml", "stance", "Invalid", "no [[contact]]", "[stance]\ncom_height = 0.9\n")
+    case("stance/no_com.toml", "stance", "Invalid", "pendular area needs", good.replace("com_height = 0.9\n", ""))
+    case("stance/both_shapes.toml", "stance", "Invalid", "`left`", good + "vertices = [[0, 0]]\n")
+    case("stance/zero_quaternion.toml", "stance", "Invalid", "orientation", good + "orientation = [0, 0, 0, 0]\n")
+    case("stance/negative_friction.toml", "stance", "Invalid", "`left`", good.replace("0.7", "-0.7"))
+    case("stance/bad_area.toml", "stance", "Invalid", "area", good.replace("[stance]\n", '[stance]\narea = "huge"\n'))
+
+
 def main():
     if os.path.isdir(ROOT):
         shutil.rmtree(ROOT)
@@ -396,6 +409,7 @@ def main():
     trial_cases()
     recording_cases()
     segments_cases()
+    stance_cases()
     with open(os.path.join(ROOT, "expected.toml"), "w") as f:
         f.write("# Written by tools/make_bad_inputs.py; run by crates/copzmp/tests/bad_inputs.rs.\n"
                 "# parser: how the file is read; variant: the error variant (empty: any error);\n"

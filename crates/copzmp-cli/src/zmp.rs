@@ -5,12 +5,11 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context};
 use copzmp::algorithms::differentiate::Scheme;
-use copzmp::algorithms::zmp_series::{
-    write_zmp_csv, zmp_series, zmp_series_of_segments, ZmpOptions, ZmpSample,
-};
+use copzmp::algorithms::zmp_series::{zmp_series, zmp_series_of_segments, ZmpOptions, ZmpSample};
 use copzmp::balance::DEFAULT_MIN_NORMAL_FORCE;
 use copzmp::io::motion::Motion;
-use copzmp::model::segments::{SegmentModel, SegmentMotion};
+use copzmp::io::segments::{read_segment_model, read_segment_motion};
+use copzmp::io::zmp_csv::write_zmp_csv;
 use copzmp::model::{BaseJoint, Model, UrdfOptions};
 use copzmp::spatial::{Plane, Point3, Vec3};
 
@@ -97,8 +96,8 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             Motion::read_csv(&model, &args.motion, scheme).context("reading the motion file")?;
         zmp_series(&model, &motion, &options).context("computing the ZMP")?
     } else if let Some(toml) = &args.segments {
-        let model = SegmentModel::from_toml_file(toml).context("reading the segment file")?;
-        let motion = SegmentMotion::read_csv(&model, &args.motion, scheme)
+        let model = read_segment_model(toml).context("reading the segment file")?;
+        let motion = read_segment_motion(&model, &args.motion, scheme)
             .context("reading the segment motion file")?;
         zmp_series_of_segments(&model, &motion, &options).context("computing the ZMP")?
     } else {

@@ -4,8 +4,9 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use copzmp::algorithms::differentiate::Scheme;
-use copzmp::algorithms::zmp_series::{zmp_series, ZmpOptions, ZMP_CSV_HEADER};
+use copzmp::algorithms::zmp_series::{zmp_series, ZmpOptions};
 use copzmp::io::motion::Motion;
+use copzmp::io::zmp_csv::ZMP_CSV_HEADER;
 use copzmp::model::{Model, UrdfOptions};
 use copzmp::spatial::{Plane, Point3, Vec3};
 

@@ -21,9 +21,9 @@ use copzmp::algorithms::differentiate::Scheme;
 use copzmp::analysis::source::{AnalysisError, Recording};
 use copzmp::io::c3d::{C3d, PlateOptions};
 use copzmp::io::motion::Motion;
+use copzmp::io::segments::read_segment_model;
 use copzmp::io::table::Table;
 use copzmp::io::trial::Trial;
-use copzmp::model::segments::SegmentModel;
 use copzmp::model::{BaseJoint, Model, UrdfOptions};
 use serde::Deserialize;
 
@@ -167,9 +167,13 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("trial and its files"),
         },
-        "segments" => match SegmentModel::from_toml_file(path) {
+        "segments" => match read_segment_model(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("segment model"),
+        },
+        "stance" => match copzmp::io::stance::read_stance(path) {
+            Err(x) => Ok(Err(e(x))),
+            Ok(_) => ok("stance"),
         },
         other => Err(format!("unknown parser `{other}` in expected.toml")),
     }

@@ -7,10 +7,11 @@ use std::cell::Cell;
 use copzmp::algorithms::differentiate::Scheme;
 use copzmp::algorithms::zmp_series::{zmp_series_of_segments, ZmpOptions};
 use copzmp::balance::{Undefined, STANDARD_GRAVITY};
-use copzmp::io::table::Table;
-use copzmp::model::segments::{
-    InertiaProblem, Segment, SegmentError, SegmentModel, SegmentMotion, SegmentState,
+use copzmp::io::segments::{
+    parse_segment_model, read_segment_model, segment_motion_from_table, SegmentError,
 };
+use copzmp::io::table::Table;
+use copzmp::model::segments::{InertiaProblem, Segment, SegmentModel, SegmentMotion, SegmentState};
 use copzmp::spatial::{Point3, Rotation, Vec3};
 use nalgebra::Matrix3;
 use proptest::prelude::*;
@@ -38,12 +39,12 @@ unsafe impl GlobalAlloc for Counting {
 static GLOBAL: Counting = Counting;
 
 fn model(text: &str) -> Result<SegmentModel, SegmentError> {
-    SegmentModel::from_toml_str("segments.toml", text)
+    parse_segment_model("segments.toml", text)
 }
 
 fn motion(model: &SegmentModel, csv: &str, scheme: Scheme) -> Result<SegmentMotion, SegmentError> {
     let table = Table::from_reader("motion.csv", csv.as_bytes())?;
-    SegmentMotion::from_table(model, &table, scheme)
+    segment_motion_from_table(model, &table, scheme)
 }
 
 const ONE: &str =
@@ -299,8 +300,7 @@ fn segment_file_errors_name_file_line_column_and_key() {
         SegmentError::BadName { .. }
     ));
     // And from a file that does not exist: the path is named.
-    let e = SegmentModel::from_toml_file(std::path::Path::new("/nonexistent/segments.toml"))
-        .unwrap_err();
+    let e = read_segment_model(std::path::Path::new("/nonexistent/segments.toml")).unwrap_err();
     assert!(e.to_string().contains("/nonexistent/segments.toml"));
 }
 

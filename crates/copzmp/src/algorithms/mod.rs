@@ -13,11 +13,13 @@
 //!   receive (minus the gravito-inertial wrench, Section III-B) and the joint torques.
 //! - [`differentiate`]: velocities and accelerations of sampled signals (central differences,
 //!   Savitzky–Golay), angular velocity of quaternion series.
-//! - [`zmp_series`]: the model ZMP over a whole motion, and its CSV output.
+//! - [`segments`]: whole-body quantities of a segment model (`SegmentModel::centroidal`).
+//! - [`zmp_series`]: the model ZMP over a whole motion (its CSV writer is `crate::io::zmp_csv`).
 
 pub mod centroidal;
 pub mod com;
 pub mod differentiate;
 pub mod kinematics;
 pub mod rnea;
+pub mod segments;
 pub mod zmp_series;

@@ -1,20 +1,17 @@
 //! The model ZMP over a whole motion: per sample the whole-body quantities of eqs. (8)–(9)
-//! (mass, CoM, `a_G`, `dH_G/dt`), the gravito-inertial wrench and the ZMP on a plane (eq. 20),
-//! and the CSV writer of `copzmp zmp` (columns in `docs/formats.md`, "ZMP output").
+//! (mass, CoM, `a_G`, `dH_G/dt`), the gravito-inertial wrench and the ZMP on a plane (eq. 20).
+//! The CSV writer of `copzmp zmp` is `crate::io::zmp_csv`.
 //!
 //! The per-sample path allocates nothing; a sample whose ZMP is undefined (flight, a plane
 //! parallel to `R^gi`) is kept with its [`Undefined`] reason, never dropped and never NaN.
-
-use std::io::{self, Write};
 
 use crate::algorithms::centroidal::{centroidal_dynamics, CentroidalDynamics};
 use crate::algorithms::kinematics::forward_kinematics;
 use crate::balance::{
     zero_moment_point, Undefined, ZeroMomentPoint, DEFAULT_MIN_NORMAL_FORCE, STANDARD_GRAVITY,
 };
-use crate::io::motion::Motion;
-use crate::model::segments::{SegmentError, SegmentModel, SegmentMotion};
-use crate::model::{Data, Model, StateError};
+use crate::model::segments::{SegmentModel, SegmentModelError, SegmentMotion};
+use crate::model::{Data, JointMotion, Model, StateError};
 use crate::spatial::{Plane, Vec3};
 
 /// The whole-body quantities of a body of mass `mass` (kg) at rest with its CoM at `com` (m,
@@ -110,11 +107,11 @@ impl ZmpSample {
 /// ```
 pub fn zmp_series(
     model: &Model,
-    motion: &Motion,
+    motion: &(impl JointMotion + Sync),
     options: &ZmpOptions,
 ) -> Result<Vec<ZmpSample>, StateError> {
     use rayon::prelude::*;
-    (0..motion.len())
+    (0..motion.times().len())
         .into_par_iter()
         .map_init(
             || (Data::new(model), motion.new_state(model)),
@@ -134,10 +131,10 @@ pub fn zmp_series(
 /// use copzmp::algorithms::differentiate::Scheme;
 /// use copzmp::algorithms::zmp_series::{zmp_series_of_segments, ZmpOptions};
 /// use copzmp::io::table::Table;
-/// use copzmp::model::segments::{SegmentModel, SegmentMotion};
-/// let model = SegmentModel::from_toml_str("s.toml", "[[segment]]\nname = \"b\"\nmass = 10.0\ninertia = [0.1, 0.1, 0.1, 0, 0, 0]\n").unwrap();
+/// use copzmp::io::segments::{parse_segment_model, segment_motion_from_table};
+/// let model = parse_segment_model("s.toml", "[[segment]]\nname = \"b\"\nmass = 10.0\ninertia = [0.1, 0.1, 0.1, 0, 0, 0]\n").unwrap();
 /// let csv = "time,b.x,b.y,b.z,b.qw,b.qx,b.qy,b.qz\n0,0.2,0,1,1,0,0,0\n0.1,0.2,0,1,1,0,0,0\n0.2,0.2,0,1,1,0,0,0\n0.3,0.2,0,1,1,0,0,0\n";
-/// let motion = SegmentMotion::from_table(&model, &Table::from_reader("m.csv", csv.as_bytes()).unwrap(), Scheme::CentralDifference).unwrap();
+/// let motion = segment_motion_from_table(&model, &Table::from_reader("m.csv", csv.as_bytes()).unwrap(), Scheme::CentralDifference).unwrap();
 /// let series = zmp_series_of_segments(&model, &motion, &ZmpOptions::default()).unwrap();
 /// assert!((series[3].zmp.unwrap().point.x - 0.2).abs() < 1e-12);
 /// ```
@@ -145,56 +142,11 @@ pub fn zmp_series_of_segments(
     model: &SegmentModel,
     motion: &SegmentMotion,
     options: &ZmpOptions,
-) -> Result<Vec<ZmpSample>, SegmentError> {
+) -> Result<Vec<ZmpSample>, SegmentModelError> {
     let mut out = Vec::with_capacity(motion.len());
     for (i, &time) in motion.times().iter().enumerate() {
         let centroidal = model.centroidal(motion.sample(i))?;
         out.push(ZmpSample::new(time, centroidal, options));
     }
     Ok(out)
-}
-
-/// Header of the ZMP CSV written by [`write_zmp_csv`].
-pub const ZMP_CSV_HEADER: &str = "time,mass,com.x,com.y,com.z,com_acc.x,com_acc.y,com_acc.z,\
-dhg.x,dhg.y,dhg.z,zmp.x,zmp.y,zmp.z,status";
-
-/// Writes a ZMP series as CSV: [`ZMP_CSV_HEADER`], then one row per sample. Numbers are written
-/// in Rust's shortest round-trip form (reading them back gives the same `f64`). `status` is `ok`
-/// or the [`Undefined::code`] of the sample, whose ZMP cells are then empty (never NaN).
-///
-/// ```
-/// use copzmp::algorithms::zmp_series::{at_rest, write_zmp_csv, ZmpOptions, ZmpSample};
-/// use copzmp::spatial::{Point3, Vec3};
-/// let mut c = at_rest(1.0, Point3::new(0.0, 0.0, 1.0));
-/// c.com_acceleration = Vec3::new(0.0, 0.0, -9.81); // free fall
-/// let mut out = Vec::new();
-/// write_zmp_csv(&mut out, &[ZmpSample::new(0.5, c, &ZmpOptions::default())]).unwrap();
-/// let text = String::from_utf8(out).unwrap();
-/// assert_eq!(text.lines().nth(1).unwrap(), "0.5,1,0,0,1,0,0,-9.81,0,0,0,,,,no_contact");
-/// ```
-pub fn write_zmp_csv<W: Write>(w: &mut W, samples: &[ZmpSample]) -> io::Result<()> {
-    writeln!(w, "{ZMP_CSV_HEADER}")?;
-    for s in samples {
-        let c = &s.centroidal;
-        write!(
-            w,
-            "{},{},{},{},{},{},{},{},{},{},{},",
-            s.time,
-            c.mass,
-            c.com.x,
-            c.com.y,
-            c.com.z,
-            c.com_acceleration.x,
-            c.com_acceleration.y,
-            c.com_acceleration.z,
-            c.angular_momentum_rate.x,
-            c.angular_momentum_rate.y,
-            c.angular_momentum_rate.z
-        )?;
-        match &s.zmp {
-            Ok(z) => writeln!(w, "{},{},{},ok", z.point.x, z.point.y, z.point.z)?,
-            Err(u) => writeln!(w, ",,,{}", u.code())?,
-        }
-    }
-    Ok(())
 }

@@ -13,9 +13,10 @@ use crate::contact::ft_sensor::{FootMotion, FtReading, FtSensor, MassBelow};
 use crate::contact::load_cells::LoadCells;
 use crate::io::c3d::{C3d, C3dError, ForcePlateSeries, PlateOptions};
 use crate::io::motion::{Motion, MotionError};
+use crate::io::segments::{read_segment_model, read_segment_motion, SegmentError};
 use crate::io::table::{Table, TableError};
 use crate::io::trial::{BodySpec, MissingPolicy, SensorSpec, Trial, TrialError};
-use crate::model::segments::{SegmentError, SegmentModel, SegmentMotion};
+use crate::model::segments::{SegmentModel, SegmentMotion};
 use crate::model::{BaseJoint, Data, FrameId, Model, ModelError, State, UrdfOptions};
 use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
 
@@ -579,8 +580,8 @@ impl Recording {
                 }
             }
             Some(BodySpec::Segments { segments, motion }) => {
-                let model = SegmentModel::from_toml_file(segments)?;
-                let motion = SegmentMotion::read_csv(&model, motion, Scheme::CentralDifference)?;
+                let model = read_segment_model(segments)?;
+                let motion = read_segment_motion(&model, motion, Scheme::CentralDifference)?;
                 if motion.is_empty() {
                     return Err(AnalysisError::NoSamples {
                         file: motion_file(trial),

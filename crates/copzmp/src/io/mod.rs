@@ -4,5 +4,8 @@
 pub mod atomic;
 pub mod c3d;
 pub mod motion;
+pub mod segments;
+pub mod stance;
 pub mod table;
 pub mod trial;
+pub mod zmp_csv;

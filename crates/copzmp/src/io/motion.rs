@@ -637,3 +637,15 @@ fn base_motion(
     }
     Ok(out)
 }
+
+impl crate::model::JointMotion for Motion {
+    fn times(&self) -> &[f64] {
+        Motion::times(self)
+    }
+    fn new_state(&self, model: &Model) -> State {
+        Motion::new_state(self, model)
+    }
+    fn fill_state(&self, i: usize, state: &mut State) -> bool {
+        Motion::fill_state(self, i, state)
+    }
+}

@@ -63,7 +63,7 @@ pub use builder::ModelBuilder;
 pub use data::Data;
 pub use inertia::BodyInertia;
 pub use joint::{BaseJoint, JointKind, Mimic};
-pub use state::{BaseMotion, MimicMode, State, StateError};
+pub use state::{BaseMotion, JointMotion, MimicMode, State, StateError};
 pub use urdf::UrdfOptions;
 
 use crate::spatial::{Pose, Vec3};

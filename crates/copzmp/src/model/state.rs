@@ -265,3 +265,17 @@ impl State {
         Ok(())
     }
 }
+
+/// A joint-space motion sampled in time, as the algorithms see it: the sample times and a way to
+/// fill a reused [`State`] with sample `i`, allocation free. Implemented by the motion-file
+/// reader's `crate::io::motion::Motion`; the algorithms take `&impl JointMotion`, so they need
+/// no reader (floors: model < algorithms < io).
+pub trait JointMotion {
+    /// Sample times, s.
+    fn times(&self) -> &[f64];
+    /// A state for `model` to be filled by [`JointMotion::fill_state`].
+    fn new_state(&self, model: &crate::model::Model) -> State;
+    /// Writes sample `i` into `state`; false (state unchanged) when `i` is out of range or
+    /// `state` has another size.
+    fn fill_state(&self, i: usize, state: &mut State) -> bool;
+}
