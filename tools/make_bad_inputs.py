@@ -326,7 +326,7 @@ LEG_URDF = """<robot name="leg">
 
 
 def recording_cases():
-    """Trials that parse but whose files do not fit them (read by analysis::source::Recording).
+    """Trials that parse but whose files do not fit them (read by analysis::sources::Recording).
 
     Valid support files live in recording/data/ (not cases themselves)."""
     data = os.path.join(ROOT, "recording", "data")

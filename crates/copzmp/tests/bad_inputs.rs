@@ -5,7 +5,7 @@
 //! - whose message contains the expected substring (file, line, key, joint, parameter or offset)
 //!   and, for the text formats, the file name,
 //! - (`recording` cases: a trial that parses, whose model, motion or sensor files do not fit it,
-//!   read by `analysis::source::Recording::load`),
+//!   read by `analysis::sources::Recording::load`),
 //! - within [`MAX_CASE_TIME`] and [`MAX_CASE_PEAK_BYTES`] of heap above what was live before it
 //!   (a counting global allocator tracks the peak).
 //!
@@ -18,7 +18,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use copzmp::algorithms::differentiate::Scheme;
-use copzmp::analysis::source::{AnalysisError, Recording};
+use copzmp::analysis::sources::{AnalysisError, Recording};
 use copzmp::io::c3d::{C3d, PlateOptions};
 use copzmp::io::motion::Motion;
 use copzmp::io::segments::read_segment_model;

@@ -1,6 +1,6 @@
 //! Load cells and pressure arrays: hand-computed cases and the convex-hull property.
 
-use copzmp::contact::load_cells::LoadCells;
+use copzmp::contact::load_cells::{LoadCellSet, LoadCells};
 use copzmp::contact::pressure_array::PressureArray;
 use copzmp::contact::ContactError;
 use copzmp::spatial::{Point3, Pose, Rotation, Vec3};
@@ -169,6 +169,40 @@ proptest! {
         let a = cells.center_of_pressure_3axis(&f3, &Pose::identity(), 5.0).unwrap();
         let b = cells.center_of_pressure(&fz, &Pose::identity(), 5.0).unwrap();
         prop_assert!((a.point - b.point).norm() < 1e-12);
+    }
+
+    /// The run-time-sized cell set gives the wrench of the fixed-size cells (same equations,
+    /// any sole pose), for 1-axis and 3-axis cells, and a wrench whose CoP is the fixed-size
+    /// cells' CoP.
+    #[test]
+    fn cell_set_matches_fixed_size_cells(
+        pos in prop::array::uniform5(prop::array::uniform2(-0.15..0.15f64)),
+        f in prop::array::uniform5(prop::array::uniform3(-200.0..500.0f64)),
+        t in prop::array::uniform3(-1.0..1.0f64),
+        r in prop::array::uniform3(-1.0..1.0f64),
+    ) {
+        let points = pos.map(|p| Point3::new(p[0], p[1], 0.0));
+        let fixed = LoadCells::new(points);
+        let set = LoadCellSet::new(&points);
+        prop_assert_eq!(set.len(), 5);
+        let world_from_sole = Pose::from_parts(
+            nalgebra::Translation3::new(t[0], t[1], t[2]),
+            Rotation::from_scaled_axis(Vec3::from(r)),
+        );
+        let fz = f.map(|v| v[2]);
+        let a = fixed.contact_wrench(&fz, &world_from_sole);
+        let b = set.contact_wrench(fz, &world_from_sole).at(a.point);
+        prop_assert!((a.force - b.force).norm() < 1e-9 && (a.moment - b.moment).norm() < 1e-9);
+        let f3 = f.map(Vec3::from);
+        let a = fixed.contact_wrench_3axis(&f3, &world_from_sole);
+        let b = set.contact_wrench_3axis(f3, &world_from_sole).at(a.point);
+        prop_assert!((a.force - b.force).norm() < 1e-9 && (a.moment - b.moment).norm() < 1e-9);
+        if let Ok(cop) = fixed.center_of_pressure(&fz, &world_from_sole, 5.0) {
+            let w = set.contact_wrench(fz, &world_from_sole);
+            let n = world_from_sole.rotation * Vec3::z();
+            // Eq. (7): at the CoP the moment is along the normal (1-axis cells: zero).
+            prop_assert!(w.moment_at(&cop.point).cross(&n).norm() < 1e-9 * (1.0 + w.force.norm()));
+        }
     }
 
     /// Pressure array: with non-negative pressures the CoP lies within the grid's cell centres.

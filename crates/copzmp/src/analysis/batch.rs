@@ -11,7 +11,7 @@ use super::output::{header, write_row, write_summary};
 use super::pipeline::Pipeline;
 use super::plots::{write_plots, PlotData};
 use super::report::write_report;
-use super::source::{AnalysisError, Recording};
+use super::sources::{AnalysisError, Recording};
 use super::summary::{Summary, SummaryBuilder};
 use crate::io::atomic::write_atomically;
 use crate::io::trial::Trial;
@@ -95,7 +95,7 @@ pub fn analyze_trial(
 /// one place that sets it up, for the CLI, the batch runner and the Python package.
 ///
 /// ```
-/// use copzmp::analysis::{batch::pipeline_for, source::Recording};
+/// use copzmp::analysis::{batch::pipeline_for, sources::Recording};
 /// use copzmp::io::trial::Trial;
 /// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/flat.toml");
 /// let recording = Recording::load(&Trial::read(&path).unwrap()).unwrap();

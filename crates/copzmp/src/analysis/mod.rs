@@ -2,9 +2,9 @@
 //! a summary, the output files, plots and a report.
 //!
 //! The flow, one module per step:
-//! - [`source`] reads the files a [`Trial`](crate::io::trial::Trial) names into a
+//! - [`sources`] reads the files a [`Trial`](crate::io::trial::Trial) names into a
 //!   [`Recording`]: per sample, the contact wrenches (a *contact source* per contact) and the
-//!   whole-body gravito-inertial wrench (a *body source*);
+//!   whole-body gravito-inertial wrench (a *body source*), one file per kind of source;
 //! - [`phase`] finds which contacts are loaded and the double-support intervals;
 //! - [`pipeline`] computes each sample (allocation-free, Model/Data style);
 //! - [`summary`] reduces the samples; [`output`] writes the time-series CSV and `summary.json`;
@@ -19,13 +19,16 @@ pub mod phase;
 pub mod pipeline;
 pub mod plots;
 pub mod report;
-pub mod source;
+pub mod sources;
 pub mod summary;
 
 pub use batch::{analyze_trial, AnalysisOptions, TrialOutcome};
 pub use phase::Phase;
 pub use pipeline::{ContactResult, Pipeline, SampleResult, Terrain};
-pub use source::{AnalysisError, Recording};
+pub use sources::{AnalysisError, Recording};
+
+/// The former name of [`sources`] (kept so that `analysis::source::…` paths still work).
+pub use sources as source;
 pub use summary::Summary;
 
 use crate::balance::Undefined;

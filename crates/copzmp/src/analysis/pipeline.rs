@@ -9,7 +9,7 @@
 //! sample.
 
 use super::phase::{double_support_intervals, DoubleSupport, Phase};
-use super::source::{Recording, Workspace};
+use super::sources::{Recording, Workspace};
 use super::Status;
 use crate::balance::{
     center_of_pressure, coincidence, moment_normal_angle, pseudo_cop_zmp, virtual_plane,

@@ -161,3 +161,77 @@ impl<const N: usize> LoadCells<N> {
         )?)
     }
 }
+
+/// Load cells whose number is known only at run time (read from a trial file): the contact
+/// points are borrowed, so the type needs no allocation and works without `std`. The same
+/// equations as [`LoadCells`] (eqs. 2–3 for discrete contact points: the resultant force and its
+/// moment, summed in the sole frame, then expressed in world), with unit gains and no offsets.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadCellSet<'a> {
+    /// Contact point of each cell, m, sole frame.
+    pub positions_in_sole: &'a [Point3],
+}
+
+impl<'a> LoadCellSet<'a> {
+    /// Cells at `positions_in_sole` (sole frame, m).
+    pub fn new(positions_in_sole: &'a [Point3]) -> Self {
+        Self { positions_in_sole }
+    }
+
+    /// Number of cells.
+    pub fn len(&self) -> usize {
+        self.positions_in_sole.len()
+    }
+
+    /// True without cells.
+    pub fn is_empty(&self) -> bool {
+        self.positions_in_sole.is_empty()
+    }
+
+    /// Eqs. (2)–(3): the contact wrench (world, about the sole origin) of 1-axis cells measuring
+    /// `normal_forces` (N, along the sole's z axis, one per cell in order; extra values are
+    /// ignored, missing ones count as 0).
+    ///
+    /// ```
+    /// use copzmp::contact::load_cells::LoadCellSet;
+    /// use copzmp::spatial::{Point3, Pose};
+    /// let cells = [Point3::new(0.1, 0.0, 0.0), Point3::new(-0.1, 0.0, 0.0)];
+    /// let w = LoadCellSet::new(&cells).contact_wrench([30.0, 10.0], &Pose::identity());
+    /// assert!((w.force.z - 40.0).abs() < 1e-12);
+    /// assert!((w.moment_at(&Point3::new(0.05, 0.0, 0.0)).norm()) < 1e-12); // CoP at x = 0.05
+    /// ```
+    pub fn contact_wrench(
+        &self,
+        normal_forces: impl IntoIterator<Item = f64>,
+        world_from_sole: &Pose,
+    ) -> Wrench {
+        self.contact_wrench_3axis(
+            normal_forces.into_iter().map(|f| Vec3::new(0.0, 0.0, f)),
+            world_from_sole,
+        )
+    }
+
+    /// Eqs. (2)–(3) for 3-axis cells measuring `forces_in_sole` (N, sole frame, one per cell).
+    ///
+    /// ```
+    /// use copzmp::contact::load_cells::LoadCellSet;
+    /// use copzmp::spatial::{Point3, Pose, Vec3};
+    /// let cells = [Point3::origin()];
+    /// let w = LoadCellSet::new(&cells).contact_wrench_3axis([Vec3::new(5.0, 0.0, 50.0)], &Pose::identity());
+    /// assert_eq!(w.force, Vec3::new(5.0, 0.0, 50.0));
+    /// ```
+    pub fn contact_wrench_3axis(
+        &self,
+        forces_in_sole: impl IntoIterator<Item = Vec3>,
+        world_from_sole: &Pose,
+    ) -> Wrench {
+        let in_sole = self
+            .positions_in_sole
+            .iter()
+            .zip(forces_in_sole)
+            .fold(Wrench::zero_at(Point3::origin()), |acc, (p, f)| {
+                acc.plus(&Wrench::force_at(f, *p))
+            });
+        Wrench::in_frame(world_from_sole, &in_sole)
+    }
+}

@@ -1,0 +1,89 @@
+//! `[body] kind = "com"`: a CoM trajectory (`com.x y z`, `com.ax ay az`, optionally
+//! `hdot.x y z`, the rate of angular momentum about the CoM) and the total mass: the
+//! gravito-inertial wrench of eqs. (8)–(9) directly.
+
+use std::path::Path;
+
+use super::{cells, AnalysisError, BodySource, BodyWorkspace, ContactFrames, LoadContext};
+use crate::analysis::Status;
+use crate::balance::gravito_inertial_wrench;
+use crate::io::table::Table;
+use crate::spatial::{Point3, Vec3, Wrench};
+
+/// A CoM trajectory with its mass.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CenterOfMass {
+    /// Index into the recording's tables.
+    pub table: usize,
+    /// Columns of the CoM position, world, m.
+    pub com: [usize; 3],
+    /// Columns of the CoM acceleration, world, m/s².
+    pub acceleration: [usize; 3],
+    /// Columns of the rate of angular momentum about the CoM, world axes, N·m.
+    pub angular_momentum_rate: Option<[usize; 3]>,
+    /// Total mass, kg.
+    pub mass: f64,
+    /// Gravity, m/s², world.
+    pub gravity: Vec3,
+}
+
+impl CenterOfMass {
+    /// The CoM columns of `file`, total mass `mass` (kg).
+    pub(crate) fn load(
+        file: &Path,
+        mass: f64,
+        cx: &mut LoadContext<'_>,
+    ) -> Result<Self, AnalysisError> {
+        let table = cx.table(file)?;
+        let com = cx.columns(table, "com", ["x", "y", "z"])?;
+        let acceleration = cx.columns(table, "com", ["ax", "ay", "az"])?;
+        let t = cx.table_at(table);
+        let angular_momentum_rate = if t.index_of("hdot.x").is_some()
+            || t.index_of("hdot.y").is_some()
+            || t.index_of("hdot.z").is_some()
+        {
+            Some(cx.columns(table, "hdot", ["x", "y", "z"])?)
+        } else {
+            None
+        };
+        Ok(Self {
+            table,
+            com,
+            acceleration,
+            angular_momentum_rate,
+            mass,
+            gravity: cx.trial.gravity,
+        })
+    }
+}
+
+impl BodySource for CenterOfMass {
+    fn kind(&self) -> &'static str {
+        "com"
+    }
+
+    /// Eqs. (8)–(9) from the row's CoM, its acceleration and `dH_G/dt` (0 when not given).
+    #[inline]
+    fn gravito_inertial(
+        &self,
+        sample: usize,
+        tables: &[Table],
+        _ws: &mut BodyWorkspace,
+        _frames: &mut ContactFrames<'_>,
+    ) -> Result<Wrench, Status> {
+        let t = &tables[self.table];
+        let g = cells(t, &self.com, sample)?;
+        let a = cells(t, &self.acceleration, sample)?;
+        let h = match &self.angular_momentum_rate {
+            Some(c) => cells(t, c, sample)?,
+            None => [0.0; 3],
+        };
+        Ok(gravito_inertial_wrench(
+            self.mass,
+            Point3::new(g[0], g[1], g[2]),
+            Vec3::new(a[0], a[1], a[2]),
+            Vec3::new(h[0], h[1], h[2]),
+            self.gravity,
+        ))
+    }
+}

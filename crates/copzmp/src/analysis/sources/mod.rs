@@ -1,0 +1,363 @@
+//! Per-sample sources of a trial, one file per kind: a *contact source* per contact (its ground
+//! contact wrench, world frame) and at most one *body source* (the whole-body gravito-inertial
+//! wrench), read from the files the trial names and checked to share one time base
+//! ([`Recording::load`]).
+//!
+//! | trial `kind` / section | file | type |
+//! | --- | --- | --- |
+//! | `world_wrench` | [`world_wrench`] | [`WorldWrench`] |
+//! | `ft` | [`force_torque`] | [`ForceTorque`] |
+//! | `load_cells` | [`load_cells`] | [`LoadCells`] |
+//! | `force_plate` | [`force_plate`] | [`ForcePlate`] |
+//! | `[body] kind = "com"` | [`center_of_mass`] | [`CenterOfMass`] |
+//! | `[model]` (URDF) | [`urdf`] | [`UrdfBody`] |
+//! | `[body] kind = "segments"` | [`segments`] | [`SegmentBody`] |
+//!
+//! Adding a source (ARCHITECTURE.md has the worked example): a new file here with a type that
+//! implements [`ContactSource`] (or [`BodySource`]) and a `load` from its trial spec, a variant
+//! of `SensorSpec` (or `BodySpec`) in `io/trial.rs`, one arm in [`contact_source`] (or
+//! [`body_source`]), and its section in `docs/formats.md`.
+
+mod error;
+mod recording;
+
+pub mod center_of_mass;
+pub mod force_plate;
+pub mod force_torque;
+pub mod load_cells;
+pub mod segments;
+pub mod urdf;
+pub mod world_wrench;
+
+use std::path::{Path, PathBuf};
+
+pub use center_of_mass::CenterOfMass;
+pub use error::AnalysisError;
+pub use force_plate::{nearest_plate_sample, ForcePlate};
+pub use force_torque::ForceTorque;
+pub use load_cells::LoadCells;
+pub use recording::{nearest_surface, Recording, Workspace, SURFACE_TOLERANCE, TIME_TOLERANCE};
+pub use segments::SegmentBody;
+pub use urdf::UrdfBody;
+pub use world_wrench::WorldWrench;
+
+use super::Status;
+use crate::algorithms::kinematics::Kinematics;
+use crate::contact::ft_sensor::FootMotion;
+use crate::io::c3d::ForcePlateSeries;
+use crate::io::motion::Motion;
+use crate::io::table::{Table, TableError};
+use crate::io::trial::{BodySpec, MissingPolicy, SensorSpec, Trial};
+use crate::model::{Data, FrameId, Model, State};
+use crate::spatial::{Plane, Pose, Vec3, Wrench};
+
+/// What a contact source may use at one sample besides its own data.
+#[derive(Debug, Clone, Copy)]
+pub struct SampleInputs<'a> {
+    /// The recording's tables (a source keeps indices into them).
+    pub tables: &'a [Table],
+    /// `world_from_sole` of the contact, from the model's kinematics, when known.
+    pub sole: Option<Pose>,
+    /// The pose (`world_from_sensor`) and motion of the contact's sensor frame, when the source
+    /// asked for it ([`ContactSource::sensor_motion`]) and the model's kinematics gave it.
+    pub sensor: Option<&'a (Pose, FootMotion)>,
+    /// Gravity, m/s², world (the trial's).
+    pub gravity: Vec3,
+}
+
+/// Where a contact's wrench comes from, per sample. One implementation per file of this module.
+pub trait ContactSource: std::fmt::Debug + Send + Sync {
+    /// The trial's `kind` of this source (`ft`, `load_cells`, …).
+    fn kind(&self) -> &'static str;
+
+    /// The contact wrench at sample `sample`, world frame (any reference point), or why there
+    /// is none ([`Status::MissingData`] for a missing cell). Allocates nothing.
+    fn wrench(&self, sample: usize, inputs: &SampleInputs<'_>) -> Result<Wrench, Status>;
+
+    /// The plane the source measures on, which is then the contact's plane whatever the trial's
+    /// `surface` (a force plate's top). `None` (the default): the trial's surface.
+    fn surface(&self) -> Option<Plane> {
+        None
+    }
+
+    /// For a source on a model frame (an F/T sensor): the frame's pose and motion at this
+    /// sample, from the model's kinematics; handed back as [`SampleInputs::sensor`]. Default:
+    /// none.
+    fn sensor_motion(&self, kinematics: &Kinematics<'_>) -> Option<(Pose, FootMotion)> {
+        let _ = kinematics;
+        None
+    }
+
+    /// Called once, when the recording's sample times are known (a force plate resamples its
+    /// series at them). Default: nothing.
+    fn align(&mut self, time: &[f64]) {
+        let _ = time;
+    }
+}
+
+/// A body source's per-sample workspace (a model's [`Data`] and [`State`]), allocated once.
+#[derive(Debug, Clone, Default)]
+pub struct BodyWorkspace {
+    /// Kinematics workspace of a model body.
+    pub data: Option<Data>,
+    /// Joint state of a model body.
+    pub state: Option<State>,
+}
+
+/// What a body source writes besides the gravito-inertial wrench: the model kinematics of the
+/// contacts (sole poses, sensor frames), one entry per contact.
+pub struct ContactFrames<'a> {
+    /// The model frame of each contact's sole (`contact.link`).
+    pub sole_frames: &'a [Option<FrameId>],
+    /// The contact sources (asked for their sensor frame's motion).
+    pub contacts: &'a [Box<dyn ContactSource>],
+    /// Out: `world_from_sole` of each contact.
+    pub soles: &'a mut [Option<Pose>],
+    /// Out: pose and motion of each contact's sensor frame.
+    pub sensors: &'a mut [Option<(Pose, FootMotion)>],
+}
+
+/// Where the whole-body gravito-inertial wrench comes from, per sample. One implementation per
+/// file of this module.
+pub trait BodySource: std::fmt::Debug + Send + Sync {
+    /// The trial's name of this body kind (`com`, `urdf`, `segments`).
+    fn kind(&self) -> &'static str;
+
+    /// Eqs. (8)–(9): the gravito-inertial wrench at sample `sample`, world frame; a body with a
+    /// model also fills `frames`. Allocates nothing.
+    fn gravito_inertial(
+        &self,
+        sample: usize,
+        tables: &[Table],
+        ws: &mut BodyWorkspace,
+        frames: &mut ContactFrames<'_>,
+    ) -> Result<Wrench, Status>;
+
+    /// The workspace [`BodySource::gravito_inertial`] needs. Default: an empty one.
+    fn workspace(&self) -> BodyWorkspace {
+        BodyWorkspace::default()
+    }
+
+    /// The model and its motion, for a body with one (to place soles and sensors, and to choose
+    /// a contact's surface). Default: none.
+    fn model(&self) -> Option<(&Model, &Motion)> {
+        None
+    }
+
+    /// The sample times of the body's own motion file, with the name of that file, when the
+    /// body has one: checked against the time base, and the time base when no CSV table is
+    /// read. Default: none.
+    fn times(&self) -> Option<(&[f64], String)> {
+        None
+    }
+
+    /// Whether the body's own times are the recording's time base when no table is read
+    /// (a segment motion: yes; a URDF motion is always read with tables).
+    fn gives_time_base(&self) -> bool {
+        false
+    }
+}
+
+/// The state of [`Recording::load`] that sources load against: the trial, the CSV tables read so
+/// far (each file once), the URDF model (read first) and the C3D force-plate files read.
+pub struct LoadContext<'a> {
+    /// The trial.
+    pub trial: &'a Trial,
+    /// The trial file, for errors.
+    pub trial_file: String,
+    tables: Vec<(PathBuf, Table)>,
+    model: Option<(Model, String)>,
+    c3ds: Vec<(PathBuf, ForcePlateSeries)>,
+}
+
+impl<'a> LoadContext<'a> {
+    fn new(trial: &'a Trial, model: Option<(Model, String)>) -> Self {
+        Self {
+            trial,
+            trial_file: trial.path.display().to_string(),
+            tables: Vec::new(),
+            model,
+            c3ds: Vec::new(),
+        }
+    }
+
+    /// The index of the table of `path`, read once (time strictly increasing, ≥ 1 row).
+    pub fn table(&mut self, path: &Path) -> Result<usize, AnalysisError> {
+        if let Some(i) = self.tables.iter().position(|(p, _)| p == path) {
+            return Ok(i);
+        }
+        let table = Table::read_csv(path)?;
+        table.require_increasing("time")?;
+        if table.rows() == 0 {
+            return Err(AnalysisError::NoSamples {
+                file: table.file().to_owned(),
+            });
+        }
+        self.tables.push((path.to_path_buf(), table));
+        Ok(self.tables.len() - 1)
+    }
+
+    /// The table of index `table`.
+    pub fn table_at(&self, table: usize) -> &Table {
+        &self.tables[table].1
+    }
+
+    /// Column `name` of table `table`, complete unless the trial accepts missing samples.
+    pub fn column(&self, table: usize, name: &str) -> Result<usize, AnalysisError> {
+        let t = &self.tables[table].1;
+        let col = t.index_of(name).ok_or_else(|| TableError::MissingColumn {
+            file: t.file().to_owned(),
+            column: name.to_owned(),
+        })?;
+        if self.trial.missing_samples == MissingPolicy::Error {
+            t.require_complete(&[name])?;
+        }
+        Ok(col)
+    }
+
+    /// Columns `<prefix>.<suffix>` of table `table` ([`LoadContext::column`] each).
+    pub fn columns<const N: usize>(
+        &self,
+        table: usize,
+        prefix: &str,
+        suffixes: [&str; N],
+    ) -> Result<[usize; N], AnalysisError> {
+        let mut out = [0; N];
+        for (o, s) in out.iter_mut().zip(suffixes) {
+            *o = self.column(table, &format!("{prefix}.{s}"))?;
+        }
+        Ok(out)
+    }
+
+    /// The model frame `link` named by trial key `key`.
+    pub fn frame(&self, key: String, link: &str) -> Result<FrameId, AnalysisError> {
+        let Some((m, urdf)) = &self.model else {
+            return Err(AnalysisError::Unsupported {
+                file: self.trial_file.clone(),
+                key,
+                what: "a link without a [model]".to_owned(),
+            });
+        };
+        m.frame_id(link).map_err(|_| AnalysisError::UnknownLink {
+            file: self.trial_file.clone(),
+            key,
+            link: link.to_owned(),
+            model: urdf.clone(),
+        })
+    }
+
+    /// The force-plate series of C3D file `path`, read once.
+    pub fn c3d(&mut self, path: &Path) -> Result<&ForcePlateSeries, AnalysisError> {
+        let index = match self.c3ds.iter().position(|(p, _)| p == path) {
+            Some(k) => k,
+            None => {
+                let c3d_err = |source| AnalysisError::C3d {
+                    file: path.display().to_string(),
+                    source,
+                };
+                let series = crate::io::c3d::C3d::read(path)
+                    .map_err(c3d_err)?
+                    .force_plate_series(&crate::io::c3d::PlateOptions::default())
+                    .map_err(c3d_err)?;
+                self.c3ds.push((path.to_path_buf(), series));
+                self.c3ds.len() - 1
+            }
+        };
+        Ok(&self.c3ds[index].1)
+    }
+
+    /// Takes the URDF model (for the body source).
+    fn take_model(&mut self) -> Option<(Model, String)> {
+        self.model.take()
+    }
+}
+
+/// The contact source of contact `i` of the trial, from its `sensor` spec: one arm per kind.
+pub fn contact_source(
+    spec: &SensorSpec,
+    i: usize,
+    cx: &mut LoadContext<'_>,
+) -> Result<Box<dyn ContactSource>, AnalysisError> {
+    Ok(match spec {
+        SensorSpec::WorldWrench { file, prefix } => Box::new(WorldWrench::load(file, prefix, cx)?),
+        SensorSpec::ForceTorque {
+            file,
+            prefix,
+            link,
+            mass_below,
+            com_below,
+            bias,
+        } => Box::new(ForceTorque::load(
+            i,
+            file,
+            prefix,
+            link,
+            *mass_below,
+            *com_below,
+            *bias,
+            cx,
+        )?),
+        SensorSpec::LoadCells {
+            file,
+            prefix,
+            cells,
+            axes,
+        } => Box::new(LoadCells::load(file, prefix, cells, *axes, cx)?),
+        SensorSpec::ForcePlate { file, plate } => Box::new(ForcePlate::load(i, file, *plate, cx)?),
+        other => {
+            return Err(AnalysisError::Unsupported {
+                file: cx.trial_file.clone(),
+                key: format!("contact[{i}].sensor.kind"),
+                what: format!("sensor kind `{}`", other.kind()),
+            })
+        }
+    })
+}
+
+/// The body source of the trial, from its `[model]` or `[body]` spec: one arm per kind.
+pub fn body_source(
+    spec: Option<&BodySpec>,
+    cx: &mut LoadContext<'_>,
+) -> Result<Option<Box<dyn BodySource>>, AnalysisError> {
+    Ok(match spec {
+        None => None,
+        Some(BodySpec::CenterOfMass { file, mass }) => {
+            Some(Box::new(CenterOfMass::load(file, *mass, cx)?))
+        }
+        Some(BodySpec::Urdf { motion, .. }) => Some(Box::new(UrdfBody::load(motion, cx)?)),
+        Some(BodySpec::Segments { segments, motion }) => {
+            Some(Box::new(SegmentBody::load(segments, motion, cx)?))
+        }
+    })
+}
+
+/// The `N` cells of `columns` of `table` at row `sample`, all finite, else
+/// [`Status::MissingData`].
+#[inline]
+pub fn cells<const N: usize>(
+    table: &Table,
+    columns: &[usize; N],
+    sample: usize,
+) -> Result<[f64; N], Status> {
+    let mut out = [0.0; N];
+    for (o, &c) in out.iter_mut().zip(columns) {
+        *o = cell(table, c, sample)?;
+    }
+    Ok(out)
+}
+
+/// One cell of `table` (column index `column`, row `sample`), finite, else
+/// [`Status::MissingData`].
+#[inline]
+pub fn cell(table: &Table, column: usize, sample: usize) -> Result<f64, Status> {
+    let v = table
+        .column_at(column)
+        .and_then(|col| col.get(sample))
+        .copied()
+        .ok_or(Status::MissingData)?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(Status::MissingData)
+    }
+}

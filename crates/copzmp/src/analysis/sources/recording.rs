@@ -1,0 +1,321 @@
+//! [`Recording`]: a trial's sources loaded, on one time base, and the per-sample
+//! [`Workspace`] they fill.
+
+use super::{
+    body_source, contact_source, AnalysisError, BodySource, BodyWorkspace, ContactFrames,
+    ContactSource, LoadContext, SampleInputs,
+};
+use crate::algorithms::kinematics::forward_kinematics;
+use crate::analysis::Status;
+use crate::contact::ft_sensor::FootMotion;
+use crate::io::table::Table;
+use crate::io::trial::{BodySpec, Surface, Trial};
+use crate::model::{BaseJoint, Data, FrameId, Model, UrdfOptions};
+use crate::spatial::{Plane, Point3, Pose, Wrench};
+
+/// Two files share a time base when their `time` cells differ by less than this, s. 1 µs is far
+/// below any sampling period used in gait labs or on robots (≤ 10 kHz), and far above the
+/// rounding of times written with 6 decimals or more.
+pub const TIME_TOLERANCE: f64 = 1e-6;
+
+/// How far (m) the sole origin may be from a surface's plane for [`nearest_surface`] to pick it
+/// when a contact gives no `surface`: 2 cm, more than the thickness of a shoe sole or of the
+/// rubber of a robot foot (the sole frame may sit on it), less than a stair riser (≥ 10 cm).
+pub const SURFACE_TOLERANCE: f64 = 0.02;
+
+/// A trial's files, read and checked: the sources of every sample.
+#[derive(Debug)]
+pub struct Recording {
+    /// The trial.
+    pub trial: Trial,
+    /// Sample times, s, strictly increasing.
+    pub time: Vec<f64>,
+    /// The tables read (each file once).
+    pub tables: Vec<Table>,
+    /// One contact source per contact of the trial, in trial order.
+    pub contacts: Vec<Box<dyn ContactSource>>,
+    /// The body source, if the trial has one (else no ZMP: [`Status::NoBody`]).
+    pub body: Option<Box<dyn BodySource>>,
+    /// The surface plane of each contact.
+    pub contact_planes: Vec<Plane>,
+    /// The model frame of each contact's sole (`contact.link`), when there is a model.
+    pub sole_frames: Vec<Option<FrameId>>,
+}
+
+/// Per-sample values of a recording, filled by [`Recording::load_sample`] (allocated once).
+#[derive(Debug, Clone)]
+pub struct Workspace {
+    /// The body source's workspace.
+    pub body: BodyWorkspace,
+    /// The contact wrench of each contact, world frame.
+    pub wrenches: Vec<Result<Wrench, Status>>,
+    /// The gravito-inertial wrench.
+    pub gravito_inertial: Result<Wrench, Status>,
+    /// `world_from_sole` of each contact, when known (model kinematics).
+    pub soles: Vec<Option<Pose>>,
+    /// Pose and motion of each contact's sensor frame (F/T), when known.
+    pub sensors: Vec<Option<(Pose, FootMotion)>>,
+}
+
+impl Recording {
+    /// Reads every file of `trial`, checks columns, times and values, and returns the
+    /// recording. Errors name the file and line/column or key.
+    pub fn load(trial: &Trial) -> Result<Self, AnalysisError> {
+        let model = match &trial.body {
+            Some(BodySpec::Urdf {
+                urdf,
+                floating_base,
+                ..
+            }) => {
+                let base = if *floating_base {
+                    BaseJoint::Floating
+                } else {
+                    BaseJoint::Fixed
+                };
+                Some((
+                    Model::from_urdf_file_with(urdf, &UrdfOptions::with_base(base))?,
+                    urdf.display().to_string(),
+                ))
+            }
+            _ => None,
+        };
+        let has_model = model.is_some();
+        let mut cx = LoadContext::new(trial, model);
+        let mut contacts = Vec::with_capacity(trial.contacts.len());
+        let mut contact_planes = Vec::with_capacity(trial.contacts.len());
+        let mut pending_surface: Vec<usize> = Vec::new();
+        let mut sole_frames = Vec::with_capacity(trial.contacts.len());
+        for (i, c) in trial.contacts.iter().enumerate() {
+            sole_frames.push(match &c.link {
+                Some(link) if has_model => Some(cx.frame(format!("contact[{i}].link"), link)?),
+                _ => None,
+            });
+            let source = contact_source(&c.sensor, i, &mut cx)?;
+            match (source.surface(), c.surface) {
+                (Some(plane), _) => contact_planes.push(plane),
+                (None, Some(surface)) => contact_planes.push(trial.surfaces[surface].plane),
+                (None, None) => {
+                    // Chosen below from the sole pose (nearest surface); a placeholder until then.
+                    pending_surface.push(i);
+                    contact_planes.push(trial.surfaces[0].plane);
+                }
+            }
+            contacts.push(source);
+        }
+        let body = body_source(trial.body.as_ref(), &mut cx)?;
+        let trial_file = cx.trial_file.clone();
+        let tables: Vec<Table> = cx.tables.into_iter().map(|(_, t)| t).collect();
+        // The time base: the first CSV file read, else the body's own motion (a segment
+        // motion; force plates are resampled at it).
+        let body_times = body.as_ref().and_then(|b| b.times());
+        let gives_time_base = body.as_ref().is_some_and(|b| b.gives_time_base());
+        let time = match (tables.first(), &body_times) {
+            (Some(reference), _) => {
+                let time = reference.column("time")?.to_vec();
+                for t in &tables[1..] {
+                    check_same_time(reference, t.file(), t.column("time")?, |row| {
+                        t.line_of_row(row)
+                    })?;
+                }
+                if let (true, Some((times, file))) = (gives_time_base, &body_times) {
+                    check_same_time(reference, file, times, |row| row as u64 + 2)?;
+                }
+                time
+            }
+            (None, Some((times, _))) if gives_time_base => times.to_vec(),
+            (None, _) => {
+                return Err(AnalysisError::Unsupported {
+                    file: trial_file,
+                    key: "contact".to_owned(),
+                    what: "force plates without a segment motion to give the time base".to_owned(),
+                })
+            }
+        };
+        for &i in &pending_surface {
+            contact_planes[i] =
+                trial.surfaces[choose_surface(trial, i, body.as_deref(), &sole_frames)?].plane;
+        }
+        for source in &mut contacts {
+            source.align(&time);
+        }
+        if let (Some(reference), false, Some((times, file))) =
+            (tables.first(), gives_time_base, &body_times)
+        {
+            check_same_time(reference, file, times, |row| row as u64 + 2)?;
+        }
+        drop(body_times);
+        Ok(Self {
+            trial: trial.clone(),
+            time,
+            tables,
+            contacts,
+            body,
+            contact_planes,
+            sole_frames,
+        })
+    }
+
+    /// Number of samples.
+    pub fn samples(&self) -> usize {
+        self.time.len()
+    }
+
+    /// A workspace for [`Recording::load_sample`] (allocated once, reused for every sample).
+    pub fn workspace(&self) -> Workspace {
+        let k = self.contacts.len();
+        Workspace {
+            body: self
+                .body
+                .as_ref()
+                .map_or_else(BodyWorkspace::default, |b| b.workspace()),
+            wrenches: vec![Err(Status::MissingData); k],
+            gravito_inertial: Err(Status::NoBody),
+            soles: vec![None; k],
+            sensors: vec![None; k],
+        }
+    }
+
+    /// Fills `ws` with sample `sample`: the gravito-inertial wrench (with a model: its
+    /// kinematics, the sole and sensor poses), then every contact wrench. Allocates nothing.
+    pub fn load_sample(&self, sample: usize, ws: &mut Workspace) {
+        ws.gravito_inertial = match &self.body {
+            Some(body) => body.gravito_inertial(
+                sample,
+                &self.tables,
+                &mut ws.body,
+                &mut ContactFrames {
+                    sole_frames: &self.sole_frames,
+                    contacts: &self.contacts,
+                    soles: &mut ws.soles,
+                    sensors: &mut ws.sensors,
+                },
+            ),
+            None => Err(Status::NoBody),
+        };
+        for c in 0..self.contacts.len() {
+            ws.wrenches[c] = self.contact_wrench(c, sample, ws);
+        }
+    }
+
+    /// The contact wrench of contact `contact` at sample `sample`, world frame; needs the
+    /// workspace filled for that sample (sole and sensor poses). [`Status::MissingData`] when a
+    /// cell of its row is missing.
+    #[inline]
+    pub fn contact_wrench(
+        &self,
+        contact: usize,
+        sample: usize,
+        ws: &Workspace,
+    ) -> Result<Wrench, Status> {
+        let inputs = SampleInputs {
+            tables: &self.tables,
+            sole: ws.soles[contact],
+            sensor: ws.sensors[contact].as_ref(),
+            gravity: self.trial.gravity,
+        };
+        self.contacts[contact].wrench(sample, &inputs)
+    }
+}
+
+/// The index of the surface whose plane is nearest to `sole` (world, m), if within `tolerance`;
+/// else the distance to the nearest plane (`Err(f64::INFINITY)` without surfaces).
+///
+/// ```
+/// use copzmp::analysis::sources::nearest_surface;
+/// use copzmp::io::trial::Surface;
+/// use copzmp::spatial::{Plane, Point3};
+/// let s = |name: &str, z: f64| Surface { name: name.into(), plane: Plane::horizontal(z) };
+/// let surfaces = [s("floor", 0.0), s("step", 0.15)];
+/// assert_eq!(nearest_surface(&surfaces, &Point3::new(0.0, 0.0, 0.16), 0.02), Ok(1));
+/// assert!(nearest_surface(&surfaces, &Point3::new(0.0, 0.0, 0.08), 0.02).is_err());
+/// ```
+pub fn nearest_surface(surfaces: &[Surface], sole: &Point3, tolerance: f64) -> Result<usize, f64> {
+    let mut best: Option<(usize, f64)> = None;
+    for (k, s) in surfaces.iter().enumerate() {
+        let d = s.plane.signed_distance(sole).abs();
+        if d.is_finite() && best.is_none_or(|(_, b)| d < b) {
+            best = Some((k, d));
+        }
+    }
+    match best {
+        Some((k, d)) if d <= tolerance => Ok(k),
+        Some((_, d)) => Err(d),
+        None => Err(f64::INFINITY),
+    }
+}
+
+/// The surface of contact `i` (no `surface` given): the one nearest to its sole at the first
+/// sample where the sole is within [`SURFACE_TOLERANCE`] of some surface (the contact keeps it
+/// for the whole trial).
+fn choose_surface(
+    trial: &Trial,
+    i: usize,
+    body: Option<&dyn BodySource>,
+    sole_frames: &[Option<FrameId>],
+) -> Result<usize, AnalysisError> {
+    let c = &trial.contacts[i];
+    let unsupported = |what: String| AnalysisError::Unsupported {
+        file: trial.path.display().to_string(),
+        key: format!("contact[{i}].surface"),
+        what,
+    };
+    let (Some((model, motion)), Some(frame)) = (body.and_then(|b| b.model()), sole_frames[i])
+    else {
+        return Err(unsupported(format!(
+            "contact `{}`: choosing the surface nearest to the sole without a URDF [model] and the contact's `link` (give `surface`)",
+            c.name
+        )));
+    };
+    let mut data = Data::new(model);
+    let mut state = motion.new_state(model);
+    let mut nearest = f64::INFINITY;
+    for sample in 0..motion.times().len() {
+        if !motion.fill_state(sample, &mut state) {
+            continue;
+        }
+        let Ok(kin) = forward_kinematics(model, &mut data, &state) else {
+            continue;
+        };
+        let sole = Point3::from(kin.frame_pose(frame).translation.vector);
+        match nearest_surface(&trial.surfaces, &sole, SURFACE_TOLERANCE) {
+            Ok(k) => return Ok(k),
+            Err(d) => nearest = nearest.min(d),
+        }
+    }
+    Err(AnalysisError::NoNearSurface {
+        file: trial.path.display().to_string(),
+        key: format!("contact[{i}].surface"),
+        contact: c.name.clone(),
+        nearest,
+        tolerance: SURFACE_TOLERANCE,
+    })
+}
+
+fn check_same_time(
+    reference: &Table,
+    file: &str,
+    b: &[f64],
+    line_of_row: impl Fn(usize) -> u64,
+) -> Result<(), AnalysisError> {
+    let a = reference.column("time")?;
+    if a.len() != b.len() {
+        return Err(AnalysisError::RowCount {
+            file: file.to_owned(),
+            rows: b.len(),
+            expected: a.len(),
+            reference: reference.file().to_owned(),
+        });
+    }
+    for (row, (x, y)) in a.iter().zip(b).enumerate() {
+        if (x - y).abs().partial_cmp(&TIME_TOLERANCE) != Some(std::cmp::Ordering::Less) {
+            return Err(AnalysisError::TimeMismatch {
+                file: file.to_owned(),
+                line: line_of_row(row),
+                expected: *x,
+                found: *y,
+                reference: reference.file().to_owned(),
+            });
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,84 @@
+//! `[body] kind = "segments"`: a segment model (`segments.toml`) and its motion CSV; per sample
+//! `SegmentModel::centroidal` then eqs. (8)–(9).
+
+use std::path::Path;
+
+use super::{AnalysisError, BodySource, BodyWorkspace, ContactFrames, LoadContext};
+use crate::algorithms::differentiate::Scheme;
+use crate::analysis::Status;
+use crate::io::segments::{read_segment_model, read_segment_motion};
+use crate::io::table::Table;
+use crate::model::segments::{SegmentModel, SegmentMotion};
+use crate::spatial::{Vec3, Wrench};
+
+/// A segment model over its motion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SegmentBody {
+    /// The model.
+    pub model: SegmentModel,
+    /// The motion (velocities and accelerations by central differences where not given).
+    pub motion: SegmentMotion,
+    /// The motion file, for errors.
+    pub file: String,
+    /// Gravity, m/s², world.
+    pub gravity: Vec3,
+}
+
+impl SegmentBody {
+    /// Reads `segments` and `motion`.
+    pub(crate) fn load(
+        segments: &Path,
+        motion: &Path,
+        cx: &mut LoadContext<'_>,
+    ) -> Result<Self, AnalysisError> {
+        let model = read_segment_model(segments)?;
+        let file = motion.display().to_string();
+        let motion = read_segment_motion(&model, motion, Scheme::CentralDifference)?;
+        if motion.is_empty() {
+            return Err(AnalysisError::NoSamples { file });
+        }
+        Ok(Self {
+            model,
+            motion,
+            file,
+            gravity: cx.trial.gravity,
+        })
+    }
+}
+
+impl BodySource for SegmentBody {
+    fn kind(&self) -> &'static str {
+        "segments"
+    }
+
+    #[inline]
+    fn gravito_inertial(
+        &self,
+        sample: usize,
+        _tables: &[Table],
+        _ws: &mut BodyWorkspace,
+        _frames: &mut ContactFrames<'_>,
+    ) -> Result<Wrench, Status> {
+        if sample >= self.motion.len() {
+            return Err(Status::MissingData);
+        }
+        let c = self
+            .model
+            .centroidal(self.motion.sample(sample))
+            .map_err(|_| Status::NonFinite)?;
+        let gi = c.gravito_inertial_wrench(self.gravity); // eqs. (8)–(9)
+        if gi.is_finite() {
+            Ok(gi)
+        } else {
+            Err(Status::NonFinite)
+        }
+    }
+
+    fn times(&self) -> Option<(&[f64], String)> {
+        Some((self.motion.times(), self.file.clone()))
+    }
+
+    fn gives_time_base(&self) -> bool {
+        true
+    }
+}
