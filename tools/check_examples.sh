@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Regenerate the example trials into a temporary folder and compare them with the committed ones.
 #
-#   pip install mujoco==4.0.1 numpy==2.4.6
+#   pip install mujoco==4.0.1 numpy==2.4.6 mcap==1.6.0 mcap-ros2-support==0.6.0
 #   bash tools/check_examples.sh
 #
 # Pass: every file is byte-identical (what this machine and the committing machine give with the
@@ -12,12 +12,13 @@
 # paths on other CPUs, which changes last bits; the contact dynamics keep such differences small
 # (they are not chaotic over 7.5 s of quasi-static motion), the tolerance is far below every
 # residual reported in docs/examples.md, and a real change of the generator or the model exceeds it.
+# MCAP bags are compared by their decoded messages (topics, log times, names, numbers as above).
 # Exit code 0 on pass, 1 on a mismatch (the first differences are printed), 2 if MuJoCo is missing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-if ! python3 -c "import mujoco, numpy" 2>/dev/null; then
-  echo "check_examples: python3 cannot import mujoco and numpy (pip install mujoco==4.0.1 numpy==2.4.6)" >&2
+if ! python3 -c "import mujoco, numpy, mcap_ros2" 2>/dev/null; then
+  echo "check_examples: python3 cannot import mujoco, numpy and mcap_ros2 (pip install mujoco==4.0.1 numpy==2.4.6 mcap==1.6.0 mcap-ros2-support==0.6.0)" >&2
   exit 2
 fi
 want="4.0.1"
@@ -48,6 +49,42 @@ committed, fresh = sys.argv[1], sys.argv[2]
 errors = []
 
 
+def flatten(msg, out):
+    """Every number of a decoded ROS 2 message, in field order."""
+    if isinstance(msg, (int, float)) and not isinstance(msg, bool):
+        out.append(float(msg))
+    elif isinstance(msg, (list, tuple)):
+        for m in msg:
+            flatten(m, out)
+    elif hasattr(msg, "__slots__"):
+        for f in msg.__slots__:
+            flatten(getattr(msg, f), out)
+    return out
+
+
+def compare_bags(rel, p, q):
+    """MCAP bags (zstd chunks: bytes may differ with the compressor's version): the same topics
+    and messages in the same order, every number within the tolerance, strings equal."""
+    from mcap.reader import make_reader
+    from mcap_ros2.decoder import DecoderFactory
+
+    def messages(path):
+        with open(path, "rb") as f:
+            reader = make_reader(f, decoder_factories=[DecoderFactory()])
+            return [(ch.topic, m.log_time, flatten(d, []), repr(getattr(d, "name", "")))
+                    for _, ch, m, d in reader.iter_decoded_messages()]
+    a, b = messages(p), messages(q)
+    if len(a) != len(b):
+        return f"{rel}: {len(a)} messages committed, {len(b)} regenerated"
+    for k, (x, y) in enumerate(zip(a, b)):
+        if x[0] != y[0] or x[1] != y[1] or x[3] != y[3] or len(x[2]) != len(y[2]):
+            return f"{rel}: message {k} ({x[0]}) differs in topic, log time, names or size"
+        for u, v in zip(x[2], y[2]):
+            if abs(v - u) > ATOL + RTOL * abs(u):
+                return f"{rel}: message {k} ({x[0]}): committed {u!r}, regenerated {v!r}"
+    return None
+
+
 def files(root):
     out = set()
     for d, _, names in os.walk(root):
@@ -62,6 +99,11 @@ for missing in sorted(a ^ b):
     errors.append(f"{missing}: present on one side only")
 for rel in sorted(a & b):
     p, q = os.path.join(committed, rel), os.path.join(fresh, rel)
+    if rel.endswith(".mcap"):
+        err = compare_bags(rel, p, q)
+        if err:
+            errors.append(err)
+        continue
     if not rel.endswith(".csv"):
         if not filecmp.cmp(p, q, shallow=False):
             errors.append(f"{rel}: text differs")

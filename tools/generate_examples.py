@@ -296,6 +296,8 @@ def write_mjcf(path):
 
 TIMESTEP = 0.0005  # s
 LOG_EVERY = 10  # physics steps per logged sample: 200 Hz
+BAG_JOINTS_EVERY = 4  # the MCAP bag (flat trial): joint states and base odometry at 500 Hz,
+BAG_FT_EVERY = 2  # F/T wrenches at 1 kHz
 SETTLE_STEPS = 2000  # 1 s with the initial posture before logging starts
 HIP_HEIGHT = 0.61  # m, hip centres above the floor during the trial
 LIFT = 0.04  # m, swing foot lift along its surface normal
@@ -535,7 +537,7 @@ def simulate(trial, scene_path):
     n_log = int(round(T_END / TIMESTEP)) // LOG_EVERY + 1
     n_steps = SETTLE_STEPS + (n_log - 1) * LOG_EVERY + 1
     f6 = np.zeros(6)
-    rows = dict(motion=[], ft=[], truth=[], sensor_pose=[], foot_inertia=[])
+    rows = dict(motion=[], ft=[], truth=[], sensor_pose=[], foot_inertia=[], bag_joints=[], bag_ft=[])
     momentum = np.zeros((n_steps + 1, 6))  # linear momentum, angular momentum about world origin
     com_all = np.zeros((n_steps + 1, 3))
     log_steps = []
@@ -551,6 +553,15 @@ def simulate(trial, scene_path):
         momentum[k, :3] = p_lin
         momentum[k, 3:] = data.subtree_angmom[pelvis] + np.cross(c, p_lin)
         com_all[k] = c
+        if k >= SETTLE_STEPS and k < n_steps and (k - SETTLE_STEPS) % BAG_FT_EVERY == 0:
+            step = k - SETTLE_STEPS
+            ft = [step]
+            for s in ("l", "r"):
+                fa, ta = sens[s]
+                ft += list(-data.sensordata[fa:fa + 3]) + list(-data.sensordata[ta:ta + 3])
+            rows["bag_ft"].append(ft)
+            if step % BAG_JOINTS_EVERY == 0:
+                rows["bag_joints"].append([step, *data.qpos[0:7], *data.qvel[0:6], *data.qpos[jq], *data.qvel[jv]])
         if k >= SETTLE_STEPS and (k - SETTLE_STEPS) % LOG_EVERY == 0 and k < n_steps:
             log_steps.append(k)
             rot = data.xmat[pelvis].reshape(3, 3)
@@ -740,6 +751,100 @@ def write_csv(path, header, rows):
             f.write(",".join(f"{x:.7g}" for x in r) + "\n")
 
 
+# --------------------------------------------------------------------------------------------------
+# The flat trial as a ROS 2 bag (MCAP, CDR), as rosbag2 would record it from the robot.
+# --------------------------------------------------------------------------------------------------
+
+# Message definitions (ros2msg text, as rosbag2 stores them: the type, then each dependency after a
+# line of "=" and "MSG: pkg/Type"), field for field from ROS 2 common_interfaces.
+_SEP = "=" * 80 + "\n"
+_TIME = "MSG: builtin_interfaces/Time\nint32 sec\nuint32 nanosec\n"
+_HEADER = "MSG: std_msgs/Header\nbuiltin_interfaces/Time stamp\nstring frame_id\n"
+_VECTOR3 = "MSG: geometry_msgs/Vector3\nfloat64 x\nfloat64 y\nfloat64 z\n"
+_POINT = "MSG: geometry_msgs/Point\nfloat64 x\nfloat64 y\nfloat64 z\n"
+_QUATERNION = "MSG: geometry_msgs/Quaternion\nfloat64 x 0\nfloat64 y 0\nfloat64 z 0\nfloat64 w 1\n"
+MSGDEFS = {
+    "sensor_msgs/msg/JointState": "std_msgs/Header header\nstring[] name\nfloat64[] position\n"
+    "float64[] velocity\nfloat64[] effort\n" + _SEP + _HEADER + _SEP + _TIME,
+    "nav_msgs/msg/Odometry": "std_msgs/Header header\nstring child_frame_id\n"
+    "geometry_msgs/PoseWithCovariance pose\ngeometry_msgs/TwistWithCovariance twist\n"
+    + _SEP + _HEADER + _SEP + _TIME
+    + _SEP + "MSG: geometry_msgs/PoseWithCovariance\ngeometry_msgs/Pose pose\nfloat64[36] covariance\n"
+    + _SEP + "MSG: geometry_msgs/Pose\ngeometry_msgs/Point position\ngeometry_msgs/Quaternion orientation\n"
+    + _SEP + _POINT + _SEP + _QUATERNION
+    + _SEP + "MSG: geometry_msgs/TwistWithCovariance\ngeometry_msgs/Twist twist\nfloat64[36] covariance\n"
+    + _SEP + "MSG: geometry_msgs/Twist\ngeometry_msgs/Vector3 linear\ngeometry_msgs/Vector3 angular\n"
+    + _SEP + _VECTOR3,
+    "geometry_msgs/msg/WrenchStamped": "std_msgs/Header header\ngeometry_msgs/Wrench wrench\n"
+    + _SEP + _HEADER + _SEP + _TIME
+    + _SEP + "MSG: geometry_msgs/Wrench\ngeometry_msgs/Vector3 force\ngeometry_msgs/Vector3 torque\n"
+    + _SEP + _VECTOR3,
+}
+BAG_START_NS = 1_765_000_000_000_000_000  # header stamps are wall-clock (epoch) times, as on a robot
+STEP_NS = int(round(TIMESTEP * 1e9))
+COVARIANCE = [0.0] * 36
+
+
+def r7(x):
+    """The value the CSV files hold (7 significant digits), so the bag and the CSV trial carry the
+    same numbers at their common instants."""
+    return float(f"{x:.7g}")
+
+
+def write_bag(path, sim):
+    """``flat/run.mcap``: ``/joint_states`` (sensor_msgs/JointState, positions and velocities) and
+    ``/odom`` (nav_msgs/Odometry of the pelvis, twist in the pelvis frame as REP 105 says) at 500 Hz,
+    ``/left_ankle_ft`` and ``/right_ankle_ft`` (geometry_msgs/WrenchStamped in the sensor frames) at
+    1 kHz. Messages are written in log-time order; log time = stamp + a transport delay, longer for
+    the F/T messages and varying (0.2-1.4 ms), so some F/T messages are logged after a later one
+    (copzmp sorts by header stamp)."""
+    from mcap_ros2.writer import Writer  # pinned in .ci/run and tools/check_examples.sh
+
+    events = []
+    for row in sim["rows"]["bag_joints"]:
+        step, q = row[0], row[1:]
+        stamp = BAG_START_NS + step * STEP_NS
+        qb, vb, qj, vj = q[0:7], q[7:13], q[13:13 + len(JOINTS)], q[13 + len(JOINTS):]
+        w, x, y, z = (r7(c) for c in qb[3:7])
+        rmat = np.zeros(9)
+        mujoco.mju_quat2Mat(rmat, np.array([w, x, y, z]))
+        rmat = rmat.reshape(3, 3)
+        lin = rmat.T @ np.array([r7(c) for c in vb[0:3]])  # world -> pelvis frame
+        ang = [r7(c) for c in vb[3:6]]  # MuJoCo: already in the pelvis frame
+        header = {"stamp": {"sec": stamp // 10**9, "nanosec": stamp % 10**9}, "frame_id": ""}
+        events.append((stamp + 300_000, 0, "/joint_states", {
+            "header": header, "name": JOINTS, "position": [r7(c) for c in qj],
+            "velocity": [r7(c) for c in vj], "effort": []}))
+        events.append((stamp + 400_000, 1, "/odom", {
+            "header": dict(header, frame_id="world"), "child_frame_id": "pelvis",
+            "pose": {"pose": {"position": {"x": r7(qb[0]), "y": r7(qb[1]), "z": r7(qb[2])},
+                              "orientation": {"x": x, "y": y, "z": z, "w": w}},
+                     "covariance": COVARIANCE},
+            "twist": {"twist": {"linear": dict(zip("xyz", (float(c) for c in lin))),
+                                "angular": dict(zip("xyz", ang))},
+                      "covariance": COVARIANCE}}))
+    for i, row in enumerate(sim["rows"]["bag_ft"]):
+        step, f = row[0], row[1:]
+        stamp = BAG_START_NS + step * STEP_NS
+        delay = 200_000 + 600_000 * (i % 3)  # ns: 0.2, 0.8, 1.4 ms, so arrivals overtake stamps
+        for k, (topic, frame) in enumerate((("/left_ankle_ft", "l_ankle_ft"), ("/right_ankle_ft", "r_ankle_ft"))):
+            w6 = [r7(c) for c in f[6 * k:6 * k + 6]]
+            events.append((stamp + delay, 2 + k, topic, {
+                "header": {"stamp": {"sec": stamp // 10**9, "nanosec": stamp % 10**9}, "frame_id": frame},
+                "wrench": {"force": dict(zip("xyz", w6[0:3])), "torque": dict(zip("xyz", w6[3:6]))}}))
+    events.sort(key=lambda e: (e[0], e[1]))
+    with open(path, "wb") as f:
+        writer = Writer(f)
+        schemas = {t: writer.register_msgdef(t, d) for t, d in MSGDEFS.items()}
+        types = {"/joint_states": "sensor_msgs/msg/JointState", "/odom": "nav_msgs/msg/Odometry",
+                 "/left_ankle_ft": "geometry_msgs/msg/WrenchStamped",
+                 "/right_ankle_ft": "geometry_msgs/msg/WrenchStamped"}
+        for seq, (log_time, _, topic, msg) in enumerate(events):
+            writer.write_message(topic, schemas[types[topic]], msg, log_time=log_time,
+                                 publish_time=log_time, sequence=seq)
+        writer.finish()
+
+
 def write_trial_toml(trial, path):
     m_below, c_below = mass_below_sensor()
     hx, hy = SOLE_LENGTH / 2, SOLE_WIDTH / 2
@@ -859,6 +964,8 @@ def main(argv=None):
         write_csv(os.path.join(folder, "ft.csv"), header_ft, sim["rows"]["ft"])
         write_csv(os.path.join(folder, "contacts_truth.csv"), header_truth, sim["rows"]["truth"])
         write_trial_toml(trial, os.path.join(out, f"{trial.name}.toml"))
+        if trial.name == "flat":
+            write_bag(os.path.join(folder, "run.mcap"), sim)
         per_foot, whole = validate(trial, sim)
         report.append(f"\n{trial.name}: total mass {mj_mass:.4f} kg (URDF = MJCF; MuJoCo's URDF import vs MJCF, leg CoMs "
                       f"{urdf_com_err:.1e} m), IK/FK residual {sim['ik_err']:.1e} m, "

@@ -15,6 +15,7 @@ import math
 import os
 import shutil
 import struct
+import zlib
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "bad_inputs")
 CASES = []  # (path relative to ROOT, parser, variant, substring)
@@ -386,6 +387,141 @@ def segments_cases():
          seg.format(n="thigh", m="nan", i=good_i))
 
 
+# ---------------------------------------------------------------- MCAP (ROS 2 bags)
+# A minimal MCAP writer from the MCAP specification (records: opcode u8, length u64 LE, fields
+# little endian; strings u32 length + bytes; uncompressed chunks), and a CDR writer (XCDR1 little
+# endian, alignment from the end of the 4-byte header), so the corpus needs no package.
+MAGIC = b"\x89MCAP0\r\n"
+
+
+def rec(op, body):
+    return struct.pack("<BQ", op, len(body)) + body
+
+
+def mstr(s):
+    b = s.encode()
+    return struct.pack("<I", len(b)) + b
+
+
+def schema_rec(sid, name, encoding="ros2msg"):
+    return rec(0x03, struct.pack("<H", sid) + mstr(name) + mstr(encoding) + struct.pack("<I", 0))
+
+
+def channel_rec(cid, sid, topic, encoding="cdr"):
+    return rec(0x04, struct.pack("<HH", cid, sid) + mstr(topic) + mstr(encoding) + struct.pack("<I", 0))
+
+
+def message_rec(cid, seq, t, data):
+    return rec(0x05, struct.pack("<HIQQ", cid, seq, t, t) + data)
+
+
+def chunk_rec(records, t0, t1, crc=None):
+    c = zlib.crc32(records) if crc is None else crc
+    return rec(0x06, struct.pack("<QQQI", t0, t1, len(records), c) + mstr("") + struct.pack("<Q", len(records)) + records)
+
+
+def mcap_file(data_records):
+    out = MAGIC + rec(0x01, mstr("ros2") + mstr("copzmp make_bad_inputs"))
+    out += data_records
+    out += rec(0x0F, struct.pack("<I", 0))  # DataEnd, CRC not given
+    out += rec(0x02, struct.pack("<QQI", 0, 0, 0))  # Footer, no summary
+    return out + MAGIC
+
+
+class Cdr:
+    def __init__(self):
+        self.b = bytearray(b"\x00\x01\x00\x00")
+
+    def align(self, n):
+        while (len(self.b) - 4) % n:
+            self.b.append(0)
+
+    def u32(self, v):
+        self.align(4)
+        self.b += struct.pack("<I", v)
+        return self
+
+    def f64(self, *vs):
+        for v in vs:
+            self.align(8)
+            self.b += struct.pack("<d", v)
+        return self
+
+    def string(self, s):
+        self.u32(len(s.encode()) + 1)
+        self.b += s.encode() + b"\0"
+        return self
+
+    def header(self, t_ns, frame=""):
+        return self.u32(t_ns // 10**9).u32(t_ns % 10**9).string(frame)
+
+
+def joint_state(t_ns, names, pos, vel=()):
+    c = Cdr().header(t_ns).u32(len(names))
+    for n in names:
+        c.string(n)
+    c.u32(len(pos)).f64(*pos).u32(len(vel)).f64(*vel).u32(0)
+    return bytes(c.b)
+
+
+def pose_stamped(t_ns, z=1.0):
+    return bytes(Cdr().header(t_ns, "world").f64(0.0, 0.0, z, 0.0, 0.0, 0.0, 1.0).b)
+
+
+def wrench(t_ns, fz=100.0):
+    return bytes(Cdr().header(t_ns, "base").f64(0.0, 0.0, fz, 0.0, 0.0, 0.0).b)
+
+
+T0 = 1_700_000_000_000_000_000
+JS, POSE, FT = "sensor_msgs/msg/JointState", "geometry_msgs/msg/PoseStamped", "geometry_msgs/msg/WrenchStamped"
+
+
+def bag(n=10, js_type=JS, js_names=("hip",), pose_span=None, js_payload=None, js_encoding="cdr",
+        js_schema=1, topics=("/joint_states", "/base_pose", "/ft"), crc=None):
+    """A valid bag of the one-joint leg (100 Hz) unless an argument spoils it."""
+    recs = schema_rec(1, js_type) + schema_rec(2, POSE) + schema_rec(3, FT)
+    recs += channel_rec(1, js_schema, topics[0], js_encoding) + channel_rec(2, 2, topics[1]) + channel_rec(3, 3, topics[2])
+    span = pose_span or (0, n)
+    for i in range(n):
+        t = T0 + i * 10_000_000
+        payload = js_payload(i, t) if js_payload else joint_state(t, list(js_names), [0.01 * i] * len(js_names))
+        recs += message_rec(1, i, t, payload)
+        if span[0] <= i < span[1]:
+            recs += message_rec(2, i, t, pose_stamped(t))
+        recs += message_rec(3, i, t, wrench(t))
+    return mcap_file(chunk_rec(recs, T0, T0 + n * 10_000_000, crc))
+
+
+def mcap_cases():
+    good = bag()
+    case("mcap/truncated.mcap", "mcap", "Format", "not a valid MCAP file", good[:len(good) // 2])
+    case("mcap/empty.mcap", "mcap", "Format", "empty.mcap", b"")
+    case("mcap/bad_magic.mcap", "mcap", "Format", "not a valid MCAP file", b"\x89MCAP9\r\n" + good[8:])
+    case("mcap/bad_chunk_crc.mcap", "mcap", "Format", "CRC", bag(crc=12345))
+    case("mcap/wrong_schema.mcap", "mcap", "Message", "expected sensor_msgs/msg/JointState", bag(js_type=FT))
+    case("mcap/no_schema.mcap", "mcap", "Message", "no schema", bag(js_schema=0))
+    case("mcap/not_cdr.mcap", "mcap", "Message", "expected cdr", bag(js_encoding="json"))
+    case("mcap/missing_topic.mcap", "mcap", "MissingTopic", "/joint_states",
+         bag(topics=("/joint_state", "/base_pose", "/ft")))
+    zero_chunk = rec(0x06, b"")
+    case("mcap/zero_length_chunk.mcap", "mcap", "Format", "not a valid MCAP file", mcap_file(zero_chunk))
+    huge = MAGIC + struct.pack("<BQ", 0x01, 1 << 60)
+    case("mcap/huge_record_length.mcap", "mcap", "Format", "not a valid MCAP file", huge + b"\0" * 64)
+    case("mcap/short_payload.mcap", "mcap", "Decode", "message 3",
+         bag(js_payload=lambda i, t: joint_state(t, ["hip"], [0.0])[:-6] if i == 3 else joint_state(t, ["hip"], [0.0])))
+    case("mcap/position_count.mcap", "mcap", "Decode", "`position` has 0",
+         bag(js_payload=lambda i, t: joint_state(t, ["hip"], [])))
+    case("mcap/duplicate_joint.mcap", "mcap", "Message", "`hip` is named twice",
+         bag(js_payload=lambda i, t: joint_state(t, ["hip", "hip"], [0.0, 0.0])))
+    case("mcap/hostile_name_count.mcap", "mcap", "Decode", "name",
+         bag(js_payload=lambda i, t: bytes(Cdr().header(t).u32(0xFFFFFFF0).b)))
+    case("mcap/bad_encapsulation.mcap", "mcap", "Decode", "encapsulation",
+         bag(js_payload=lambda i, t: b"\x00\x03" + joint_state(t, ["hip"], [0.0])[2:]))
+    # Read as the motion of the one-joint leg (floating base).
+    case("mcap/missing_model_joint.mcap", "mcap_motion", "MissingJoints", "`hip`", bag(js_names=("knee",)))
+    case("mcap/base_pose_gap.mcap", "mcap_motion", "Uncovered", "/base_pose", bag(pose_span=(0, 5)))
+
+
 def main():
     if os.path.isdir(ROOT):
         shutil.rmtree(ROOT)
@@ -396,6 +532,7 @@ def main():
     trial_cases()
     recording_cases()
     segments_cases()
+    mcap_cases()
     with open(os.path.join(ROOT, "expected.toml"), "w") as f:
         f.write("# Written by tools/make_bad_inputs.py; run by crates/copzmp/tests/bad_inputs.rs.\n"
                 "# parser: how the file is read; variant: the error variant (empty: any error);\n"

@@ -9,6 +9,7 @@ use clap::{Parser, Subcommand};
 
 mod analyze;
 mod c3d;
+mod mcap;
 mod support;
 mod zmp;
 
@@ -30,6 +31,8 @@ enum Command {
     C3d(c3d::Args),
     /// Support polygon and ZMP support area of a stance.
     Support(support::Args),
+    /// ROS 2 bags (MCAP): topics, types, message counts, rates, time span.
+    Mcap(mcap::Args),
 }
 
 fn main() -> ExitCode {
@@ -39,6 +42,7 @@ fn main() -> ExitCode {
         Command::Zmp(args) => zmp::run(args),
         Command::C3d(args) => c3d::run(args),
         Command::Support(args) => support::run(args),
+        Command::Mcap(args) => mcap::run(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

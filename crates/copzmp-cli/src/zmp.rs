@@ -9,6 +9,7 @@ use copzmp::algorithms::zmp_series::{
     write_zmp_csv, zmp_series, zmp_series_of_segments, ZmpOptions, ZmpSample,
 };
 use copzmp::balance::DEFAULT_MIN_NORMAL_FORCE;
+use copzmp::io::mcap::{read_motion, GapLimit, MotionTopics, TimeSource};
 use copzmp::io::motion::Motion;
 use copzmp::model::segments::{SegmentModel, SegmentMotion};
 use copzmp::model::{BaseJoint, Model, UrdfOptions};
@@ -19,6 +20,7 @@ Examples:
   copzmp zmp --model robot.urdf --motion motion.csv -o zmp.csv
   copzmp zmp --model arm.urdf --fixed-base --motion arm.csv --plane 0,0,0.1,0,0,1 -o zmp.csv
   copzmp zmp --segments segments.toml --motion capture.csv --differentiate savgol:21:3 -o zmp.csv
+  copzmp zmp --model robot.urdf --motion run.mcap --joint-states /joint_states --base-pose /odom -o zmp.csv
 
 Output columns (docs/formats.md, \"ZMP output\"): time, mass, com.x..z, com_acc.x..z, dhg.x..z,
 zmp.x..z, status (`ok`, or why the ZMP is undefined, e.g. `no_contact`: its cells are then empty).";
@@ -34,9 +36,29 @@ pub struct Args {
     /// Segment file (TOML; with `--motion` a segment motion file).
     #[arg(long, value_name = "TOML")]
     segments: Option<PathBuf>,
-    /// Motion CSV (docs/formats.md).
-    #[arg(long, value_name = "CSV")]
+    /// Motion CSV (docs/formats.md), or a ROS 2 bag (`.mcap`, with `--joint-states` and, for a
+    /// floating base, `--base-pose`).
+    #[arg(long, value_name = "CSV|MCAP")]
     motion: PathBuf,
+    /// Bag: the sensor_msgs/msg/JointState topic; its stamps are the output's instants.
+    #[arg(long, value_name = "TOPIC")]
+    joint_states: Option<String>,
+    /// Bag: the floating base's topic (PoseStamped, Odometry, TransformStamped or TFMessage).
+    #[arg(long, value_name = "TOPIC")]
+    base_pose: Option<String>,
+    /// Bag, a tf2_msgs/msg/TFMessage base topic: the child frame (default: the root link).
+    #[arg(long, value_name = "FRAME")]
+    base_frame: Option<String>,
+    /// Bag: place messages at their log time instead of header.stamp.
+    #[arg(long)]
+    log_time: bool,
+    /// Bag: resample onto this rate (Hz) instead of the joint-state stamps.
+    #[arg(long, value_name = "HZ")]
+    rate: Option<f64>,
+    /// Bag: longest gap between two messages of a topic that is interpolated, s (default: 3
+    /// times the topic's median interval).
+    #[arg(long, value_name = "S")]
+    max_gap: Option<f64>,
     /// Ground plane: a point and a normal, world frame, m: `ox,oy,oz,nx,ny,nz`.
     #[arg(long, value_name = "OX,OY,OZ,NX,NY,NZ", default_value = "0,0,0,0,0,1")]
     plane: String,
@@ -71,6 +93,47 @@ fn parse_plane(text: &str) -> anyhow::Result<Plane> {
         .with_context(|| format!("--plane `{text}`"))
 }
 
+fn is_mcap(path: &std::path::Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("mcap"))
+}
+
+fn read_bag_motion(model: &Model, args: &Args, scheme: Scheme) -> anyhow::Result<Motion> {
+    let joint_states = args
+        .joint_states
+        .clone()
+        .context("a bag --motion needs --joint-states TOPIC (see `copzmp mcap --info FILE`)")?;
+    if model.base() == BaseJoint::Floating && args.base_pose.is_none() {
+        bail!("a bag --motion with a floating base needs --base-pose TOPIC (or --fixed-base)");
+    }
+    let mut topics = MotionTopics::new(joint_states, args.base_pose.clone());
+    topics.base_frame = args.base_frame.clone();
+    topics.rate = args.rate;
+    if args.log_time {
+        topics.time = TimeSource::LogTime;
+    }
+    if let Some(g) = args.max_gap {
+        anyhow::ensure!(
+            g.is_finite() && g >= 0.0,
+            "--max-gap {g}: expected seconds >= 0"
+        );
+        topics.gap = GapLimit::Seconds(g);
+    }
+    let (motion, provenance) = read_motion(&args.motion, model, &topics, scheme)
+        .context("reading the motion from the bag")?;
+    for w in &provenance.warnings {
+        eprintln!("warning: {w}");
+    }
+    eprintln!(
+        "{}: {} samples from `{}`, time 0 = stamp {} ns",
+        args.motion.display(),
+        motion.len(),
+        topics.joint_states,
+        provenance.start_ns
+    );
+    Ok(motion)
+}
+
 /// Runs `copzmp zmp`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let scheme = Scheme::parse(&args.differentiate).context("--differentiate")?;
@@ -93,8 +156,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         };
         let model = Model::from_urdf_file_with(urdf, &UrdfOptions::with_base(base))
             .with_context(|| format!("reading the model {}", urdf.display()))?;
-        let motion =
-            Motion::read_csv(&model, &args.motion, scheme).context("reading the motion file")?;
+        let motion = if is_mcap(&args.motion) {
+            read_bag_motion(&model, &args, scheme)?
+        } else {
+            Motion::read_csv(&model, &args.motion, scheme).context("reading the motion file")?
+        };
         zmp_series(&model, &motion, &options).context("computing the ZMP")?
     } else if let Some(toml) = &args.segments {
         let model = SegmentModel::from_toml_file(toml).context("reading the segment file")?;

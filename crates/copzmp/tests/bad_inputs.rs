@@ -20,6 +20,7 @@ use std::time::{Duration, Instant};
 use copzmp::algorithms::differentiate::Scheme;
 use copzmp::analysis::source::{AnalysisError, Recording};
 use copzmp::io::c3d::{C3d, PlateOptions};
+use copzmp::io::mcap::{read_motion, read_topics, MotionTopics, TimeSource, TopicRequest, Want};
 use copzmp::io::motion::Motion;
 use copzmp::io::table::Table;
 use copzmp::io::trial::Trial;
@@ -171,6 +172,29 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("segment model"),
         },
+        "mcap" => {
+            let requests = [
+                TopicRequest::new("/joint_states", Want::JointStates),
+                TopicRequest::new("/base_pose", Want::Pose { child_frame: None }),
+                TopicRequest::new("/ft", Want::Wrench),
+            ];
+            match read_topics(path, &requests, TimeSource::HeaderStamp) {
+                Err(x) => Ok(Err(e(x))),
+                Ok(_) => ok("bag"),
+            }
+        }
+        "mcap_motion" => {
+            let topics = MotionTopics::new("/joint_states", Some("/base_pose".into()));
+            match read_motion(
+                path,
+                &leg(BaseJoint::Floating),
+                &topics,
+                Scheme::CentralDifference,
+            ) {
+                Err(x) => Ok(Err(e(x))),
+                Ok(_) => ok("motion from the bag"),
+            }
+        }
         other => Err(format!("unknown parser `{other}` in expected.toml")),
     }
 }

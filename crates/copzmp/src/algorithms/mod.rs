@@ -13,11 +13,14 @@
 //!   receive (minus the gravito-inertial wrench, Section III-B) and the joint torques.
 //! - [`differentiate`]: velocities and accelerations of sampled signals (central differences,
 //!   Savitzky–Golay), angular velocity of quaternion series.
+//! - [`resample`]: irregular signals onto one timeline (linear, slerp), with a status for gaps
+//!   and instants outside a signal's span.
 //! - [`zmp_series`]: the model ZMP over a whole motion, and its CSV output.
 
 pub mod centroidal;
 pub mod com;
 pub mod differentiate;
 pub mod kinematics;
+pub mod resample;
 pub mod rnea;
 pub mod zmp_series;

@@ -1,8 +1,10 @@
-//! Reading and writing files: CSV tables, C3D, trial files. Every reader names the file, line,
+//! Reading and writing files: CSV tables, C3D, ROS 2 MCAP bags, trial files. Every reader names the file, line,
 //! column or key of what it rejects, and bounds what it allocates by the size of the input.
 
 pub mod atomic;
 pub mod c3d;
+pub mod cdr;
+pub mod mcap;
 pub mod motion;
 pub mod table;
 pub mod trial;

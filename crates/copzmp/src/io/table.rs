@@ -275,6 +275,70 @@ impl Table {
         })
     }
 
+    /// A table from named columns of equal length (readers of binary formats build one, e.g.
+    /// [`crate::io::mcap`]); NaN cells are listed as missing (their "line" is the row + 2, as
+    /// if written as CSV). `file` names the source in error messages.
+    ///
+    /// ```
+    /// use copzmp::io::table::Table;
+    /// let t = Table::from_columns("bag", vec!["time".into(), "a".into()], vec![vec![0.0, 1.0], vec![2.0, f64::NAN]]).unwrap();
+    /// assert_eq!((t.rows(), t.missing().len()), (2, 1));
+    /// assert!(Table::from_columns("bag", vec!["a".into()], vec![]).is_err());
+    /// ```
+    pub fn from_columns(
+        file: &str,
+        names: Vec<String>,
+        columns: Vec<Vec<f64>>,
+    ) -> Result<Self, TableError> {
+        let bad = |index: usize, problem: String| TableError::BadHeader {
+            file: file.to_owned(),
+            index,
+            problem,
+        };
+        if names.len() != columns.len() {
+            return Err(bad(
+                names.len().min(columns.len()),
+                format!("{} names for {} columns", names.len(), columns.len()),
+            ));
+        }
+        let rows = columns.first().map_or(0, Vec::len);
+        let mut missing = Vec::new();
+        let mut seen = std::collections::HashSet::with_capacity(names.len());
+        for (index, (name, column)) in names.iter().zip(&columns).enumerate() {
+            if name.is_empty() {
+                return Err(bad(index, "is empty".into()));
+            }
+            if !seen.insert(name.as_str()) {
+                return Err(bad(index, format!("`{name}` appears twice")));
+            }
+            if column.len() != rows {
+                return Err(bad(
+                    index,
+                    format!(
+                        "`{name}` has {} rows, the first column {rows}",
+                        column.len()
+                    ),
+                ));
+            }
+        }
+        for row in 0..rows {
+            for (index, column) in columns.iter().enumerate() {
+                if column[row].is_nan() {
+                    missing.push(MissingCell {
+                        line: row as u64 + 2,
+                        column: index,
+                    });
+                }
+            }
+        }
+        Ok(Self {
+            file: file.to_owned(),
+            names,
+            columns,
+            missing,
+        })
+    }
+
     /// The name of the source file.
     pub fn file(&self) -> &str {
         &self.file
