@@ -155,7 +155,8 @@ pub fn analyze_recording(
         &trial.path.display().to_string(),
         &recording.time,
         &names,
-    );
+    )
+    .with_origin(recording.start_stamp_ns, &recording.warnings);
     let mut plot = PlotData::new(n, &names);
     let csv_path = out_dir.join("timeseries.csv");
     let step = (n / 100).max(1 << 12);

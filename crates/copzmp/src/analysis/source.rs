@@ -12,9 +12,13 @@ use crate::balance::gravito_inertial_wrench;
 use crate::contact::ft_sensor::{FootMotion, FtReading, FtSensor, MassBelow};
 use crate::contact::load_cells::LoadCells;
 use crate::io::c3d::{C3d, C3dError, ForcePlateSeries, PlateOptions};
+use crate::io::mcap::{
+    read_topics, wrench_table, GapLimit, McapReadError, MotionTopics, Series, TimeSource,
+    TopicRequest, Want,
+};
 use crate::io::motion::{Motion, MotionError};
 use crate::io::table::{Table, TableError};
-use crate::io::trial::{BodySpec, MissingPolicy, SensorSpec, Trial, TrialError};
+use crate::io::trial::{BagMotion, BodySpec, MissingPolicy, SensorSpec, Trial, TrialError};
 use crate::model::segments::{SegmentError, SegmentModel, SegmentMotion};
 use crate::model::{BaseJoint, Data, FrameId, Model, ModelError, State, UrdfOptions};
 use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
@@ -100,6 +104,9 @@ pub enum AnalysisError {
     /// The segment model or the segment motion is invalid.
     #[error(transparent)]
     Segments(#[from] SegmentError),
+    /// A ROS 2 bag (motion or F/T topics) could not be read or resampled.
+    #[error(transparent)]
+    Mcap(#[from] McapReadError),
     /// A C3D file could not be read or has no usable force plates.
     #[error("{file}: {source}")]
     C3d {
@@ -300,6 +307,11 @@ pub struct Workspace {
 pub struct Recording {
     /// The trial.
     pub trial: Trial,
+    /// With a ROS 2 bag motion: the stamp of time 0, ns (since the epoch for wall-clock
+    /// stamps).
+    pub start_stamp_ns: Option<i64>,
+    /// What the readers warned about (joint names the model lacks, merged stamps).
+    pub warnings: Vec<String>,
     /// Sample times, s, strictly increasing.
     pub time: Vec<f64>,
     /// The tables read (each file once).
@@ -357,6 +369,116 @@ impl Loader<'_> {
     }
 }
 
+/// What a ROS 2 bag motion gives [`Recording::load`]: the motion on the bag's timeline, the F/T
+/// tables (already in the loader under [`bag_key`]) with their message frames.
+struct BagRead {
+    motion: Option<Motion>,
+    start_ns: i64,
+    frames: Vec<(PathBuf, String)>,
+    warnings: Vec<String>,
+}
+
+/// The loader key of an F/T topic of a bag (no CSV file has this name).
+fn bag_key(file: &Path, topic: &str, prefix: &str) -> PathBuf {
+    PathBuf::from(format!("{}#{topic}#{prefix}", file.display()))
+}
+
+/// Reads the bag motion of `trial` and every F/T topic of its contacts (each bag file once),
+/// resampled onto the joint-state timeline (`docs/formats.md`, "ROS 2 bags").
+fn read_bag(
+    trial: &Trial,
+    spec: &BagMotion,
+    model: &Model,
+    motion_file: &Path,
+    loader: &mut Loader<'_>,
+) -> Result<BagRead, AnalysisError> {
+    let mut topics = MotionTopics::new(spec.joint_states.clone(), spec.base_pose.clone());
+    topics.base_frame = spec.base_frame.clone();
+    topics.rate = spec.rate;
+    if spec.log_time {
+        topics.time = TimeSource::LogTime;
+    }
+    if let Some(g) = spec.max_gap {
+        topics.gap = GapLimit::Seconds(g);
+    }
+    // F/T topics per bag file, in contact order, each once.
+    let mut files: Vec<(&Path, Vec<(&str, &str)>)> = Vec::new();
+    for c in &trial.contacts {
+        if let SensorSpec::ForceTorque {
+            file,
+            topic: Some(topic),
+            prefix,
+            ..
+        } = &c.sensor
+        {
+            let entry = match files.iter().position(|(f, _)| *f == file.as_path()) {
+                Some(k) => &mut files[k].1,
+                None => {
+                    files.push((file.as_path(), Vec::new()));
+                    &mut files.last_mut().expect("just pushed").1
+                }
+            };
+            if !entry
+                .iter()
+                .any(|(t, p)| *t == topic.as_str() && *p == prefix.as_str())
+            {
+                entry.push((topic.as_str(), prefix.as_str()));
+            }
+        }
+    }
+    let wrench_requests = |list: &[(&str, &str)]| -> Vec<TopicRequest> {
+        let mut r: Vec<TopicRequest> = Vec::new();
+        for (t, _) in list {
+            if !r.iter().any(|q| q.topic == *t) {
+                r.push(TopicRequest::new(*t, Want::Wrench));
+            }
+        }
+        r
+    };
+    let in_motion_bag = files
+        .iter()
+        .position(|(f, _)| *f == motion_file)
+        .map(|k| files.remove(k).1)
+        .unwrap_or_default();
+    let bag = read_topics(
+        motion_file,
+        &topics.requests(model, &wrench_requests(&in_motion_bag)),
+        topics.time,
+    )?;
+    let timeline = topics.timeline(&bag)?;
+    let (motion, provenance) = topics.motion(model, &bag, &timeline, Scheme::CentralDifference)?;
+    let strict = trial.missing_samples == MissingPolicy::Error;
+    let mut frames = Vec::new();
+    let mut add = |bag: &crate::io::mcap::Bag, file: &Path, list: &[(&str, &str)]| {
+        for (topic, prefix) in list {
+            let Some(Series::Wrenches(series)) = bag.get(topic) else {
+                continue; // read_topics returned every requested topic
+            };
+            let table = wrench_table(&bag.file, topic, series, prefix, &timeline, topics.gap)?;
+            if strict {
+                crate::io::mcap::require_covered(&bag.file, topic, series, &timeline, topics.gap)?;
+            }
+            let key = bag_key(file, topic, prefix);
+            frames.push((key.clone(), series.frame_id.clone()));
+            loader.tables.push((key, table));
+        }
+        Ok::<(), McapReadError>(())
+    };
+    add(&bag, motion_file, &in_motion_bag)?;
+    let mut warnings = provenance.warnings;
+    for (file, list) in &files {
+        let other = read_topics(file, &wrench_requests(list), topics.time)?;
+        warnings.extend(other.warnings.iter().cloned());
+        add(&other, file, list)?;
+    }
+    Ok(BagRead {
+        motion: Some(motion),
+        start_ns: timeline.start_ns,
+        frames,
+        warnings,
+    })
+}
+
 impl Recording {
     /// Reads every file of `trial`, checks columns, times and values, and returns the
     /// recording. Errors name the file and line/column or key.
@@ -399,6 +521,12 @@ impl Recording {
                 model: urdf.clone(),
             })
         };
+        let mut bag = match (&trial.motion_bag, &model, &trial.body) {
+            (Some(spec), Some((m, _)), Some(BodySpec::Urdf { motion, .. })) => {
+                Some(read_bag(trial, spec, m, motion, &mut loader)?)
+            }
+            _ => None,
+        };
         let mut contacts = Vec::with_capacity(trial.contacts.len());
         let mut contact_planes = Vec::with_capacity(trial.contacts.len());
         let mut c3ds: Vec<(PathBuf, ForcePlateSeries)> = Vec::new();
@@ -424,9 +552,39 @@ impl Recording {
                     mass_below,
                     com_below,
                     bias,
+                    topic,
                 } => {
-                    let frame = frame(format!("contact[{i}].sensor.link"), link)?;
-                    let table = loader.table(file)?;
+                    let (table, frame) = match topic {
+                        None => (
+                            loader.table(file)?,
+                            frame(format!("contact[{i}].sensor.link"), link)?,
+                        ),
+                        Some(topic) => {
+                            let Some(b) = &bag else {
+                                return Err(AnalysisError::Unsupported {
+                                    file: trial_file.clone(),
+                                    key: format!("contact[{i}].sensor.topic"),
+                                    what: "an F/T topic of a ROS 2 bag without a bag [motion] (its stamps need the bag's timeline)".to_owned(),
+                                });
+                            };
+                            let key = bag_key(file, topic, prefix);
+                            let Some((_, frame_id)) = b.frames.iter().find(|(k, _)| *k == key)
+                            else {
+                                return Err(AnalysisError::Unsupported {
+                                    file: trial_file.clone(),
+                                    key: format!("contact[{i}].sensor.topic"),
+                                    what: "a topic that was not read".to_owned(),
+                                });
+                            };
+                            let f = if link.is_empty() {
+                                // The message names the sensor frame; it must be a model frame.
+                                frame(format!("contact[{i}].sensor.topic `{topic}` header.frame_id (or give `link`)"), frame_id)?
+                            } else {
+                                frame(format!("contact[{i}].sensor.link"), link)?
+                            };
+                            (loader.table(&key)?, f)
+                        }
+                    };
                     let columns =
                         loader.columns(table, prefix, ["fx", "fy", "fz", "tx", "ty", "tz"])?;
                     let mut sensor =
@@ -571,7 +729,10 @@ impl Recording {
                         what: "a model that did not load".to_owned(),
                     });
                 };
-                let motion = Motion::read_csv(&model, motion, Scheme::CentralDifference)?;
+                let motion = match bag.as_mut().and_then(|b| b.motion.take()) {
+                    Some(m) => m,
+                    None => Motion::read_csv(&model, motion, Scheme::CentralDifference)?,
+                };
                 BodySource::Model {
                     model: Box::new(model),
                     motion: Box::new(motion),
@@ -645,8 +806,14 @@ impl Recording {
                 |row| row as u64 + 2,
             )?;
         }
+        let (start_stamp_ns, warnings) = match bag {
+            Some(b) => (Some(b.start_ns), b.warnings),
+            None => (None, Vec::new()),
+        };
         Ok(Self {
             trial: trial.clone(),
+            start_stamp_ns,
+            warnings,
             time,
             tables,
             contacts,

@@ -106,6 +106,14 @@ pub struct Summary {
     pub undefined: BTreeMap<String, BTreeMap<String, usize>>,
     /// Per-contact figures.
     pub contacts: Vec<ContactSummary>,
+    /// With a ROS 2 bag motion: the stamp of `time = 0`, ns (since the epoch for wall-clock
+    /// stamps); absent otherwise.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start_stamp_ns: Option<i64>,
+    /// What the readers warned about (e.g. joint names of the bag that the model lacks); absent
+    /// when there is none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 #[derive(Default, Clone, Copy)]
@@ -169,6 +177,8 @@ pub struct SummaryBuilder {
     trial: String,
     description: String,
     trial_file: String,
+    start_stamp_ns: Option<i64>,
+    warnings: Vec<String>,
 }
 
 fn status_index(s: Status) -> usize {
@@ -207,6 +217,8 @@ impl SummaryBuilder {
             trial: trial.to_owned(),
             description: description.to_owned(),
             trial_file: trial_file.to_owned(),
+            start_stamp_ns: None,
+            warnings: Vec::new(),
         }
     }
 
@@ -362,7 +374,17 @@ impl SummaryBuilder {
                     max_normal_force: self.contact_max_force[i],
                 })
                 .collect(),
+            start_stamp_ns: self.start_stamp_ns,
+            warnings: self.warnings,
         }
+    }
+
+    /// Records the absolute start (a ROS 2 bag's first stamp, ns) and the readers' warnings,
+    /// written to `summary.json` when present.
+    pub fn with_origin(mut self, start_stamp_ns: Option<i64>, warnings: &[String]) -> Self {
+        self.start_stamp_ns = start_stamp_ns;
+        self.warnings = warnings.to_vec();
+        self
     }
 }
 
@@ -392,6 +414,12 @@ impl Summary {
             "  {} samples, {:.3} s at {:.1} Hz",
             self.samples, self.duration, self.sample_rate
         );
+        if let Some(ns) = self.start_stamp_ns {
+            let _ = writeln!(out, "  time 0 = stamp {ns} ns (ROS 2 bag)");
+        }
+        for w in &self.warnings {
+            let _ = writeln!(out, "  warning: {w}");
+        }
         let p = &self.phases;
         let _ = writeln!(
             out,

@@ -1082,6 +1082,37 @@ pub fn wrench_table(
     )?)
 }
 
+/// [`McapReadError::Uncovered`] when some instant of `timeline` has no value from the wrench
+/// topic (a gap or outside its span), naming the topic and the first such time; for trials that
+/// reject missing samples.
+pub fn require_covered(
+    file: &str,
+    topic: &str,
+    series: &WrenchSeries,
+    timeline: &Timeline,
+    gap: GapLimit,
+) -> Result<(), McapReadError> {
+    let (cov, limit) = coverage(&series.stamps, timeline, gap);
+    let bad: Vec<(usize, Uncovered)> = cov
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| c.err().map(|e| (i, e)))
+        .collect();
+    match bad.first() {
+        None => Ok(()),
+        Some(&(i, reason)) => Err(McapReadError::Uncovered {
+            file: file.to_owned(),
+            topic: topic.to_owned(),
+            quantity: "wrench".to_owned(),
+            time: timeline.times[i],
+            reason,
+            count: bad.len(),
+            total: timeline.len(),
+            limit,
+        }),
+    }
+}
+
 /// How the motion of a bag was put together (for messages and `summary.json`).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MotionProvenance {

@@ -146,6 +146,9 @@ pub enum SensorSpec {
         com_below: Vec3,
         /// Bias subtracted from every reading `[fx fy fz tx ty tz]`.
         bias: [f64; 6],
+        /// In a ROS 2 bag: the `geometry_msgs/msg/WrenchStamped` topic (then `link` may be
+        /// empty: the messages' `header.frame_id` names it).
+        topic: Option<String>,
     },
     /// A force plate of a C3D file (gait labs): the plate's wrench in the lab (world) frame,
     /// its surface as the contact plane.
@@ -239,6 +242,32 @@ pub struct Trial {
     pub surfaces: Vec<Surface>,
     /// Contacts, in file order.
     pub contacts: Vec<ContactSpec>,
+    /// The topics of a ROS 2 bag motion (`[motion] file = "run.mcap"`, `joint_states`,
+    /// `base_pose`, …); `None` for a CSV motion.
+    pub motion_bag: Option<BagMotion>,
+}
+
+/// `[motion]` keys of a ROS 2 bag motion (`docs/formats.md`, "ROS 2 bags").
+#[derive(Debug, Clone, PartialEq)]
+pub struct BagMotion {
+    /// The `sensor_msgs/msg/JointState` topic; its stamps are the trial's samples.
+    pub joint_states: String,
+    /// The floating base's topic (PoseStamped, Odometry, TransformStamped, TFMessage).
+    pub base_pose: Option<String>,
+    /// The child frame of a TFMessage base topic (default: the URDF root link).
+    pub base_frame: Option<String>,
+    /// `time = "log_time"`: messages at their log time instead of `header.stamp`.
+    pub log_time: bool,
+    /// Resample at this rate, Hz, instead of the joint-state stamps.
+    pub rate: Option<f64>,
+    /// Longest interpolated gap, s (default 3 median intervals of each topic).
+    pub max_gap: Option<f64>,
+}
+
+/// Whether `path` names a ROS 2 bag (`.mcap`).
+pub fn is_bag(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("mcap"))
 }
 
 #[derive(Deserialize)]
@@ -276,6 +305,12 @@ struct RawModel {
 #[serde(deny_unknown_fields)]
 struct RawMotion {
     file: String,
+    joint_states: Option<String>,
+    base_pose: Option<String>,
+    base_frame: Option<String>,
+    time: Option<String>,
+    rate: Option<f64>,
+    max_gap: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -314,6 +349,7 @@ struct RawSensor {
     mass_below: Option<f64>,
     com_below: Option<[f64; 3]>,
     bias: Option<[f64; 6]>,
+    topic: Option<String>,
     // Keys of sensor kinds this build does not use yet, accepted so their trials parse.
     cells: Option<toml::Value>,
     plate: Option<toml::Value>,
@@ -451,6 +487,7 @@ impl Checker {
             ));
         }
 
+        let motion_bag = self.check_bag_motion(raw.motion.as_ref(), raw.model.as_ref())?;
         let body = self.check_body(raw.model, raw.motion, raw.body)?;
 
         if raw.surface.len() > MAX_SURFACES {
@@ -519,7 +556,79 @@ impl Checker {
             body,
             surfaces,
             contacts,
+            motion_bag,
         })
+    }
+
+    fn check_bag_motion(
+        &self,
+        motion: Option<&RawMotion>,
+        model: Option<&RawModel>,
+    ) -> Result<Option<BagMotion>, TrialError> {
+        let Some(m) = motion else { return Ok(None) };
+        let bag = is_bag(Path::new(&m.file));
+        if !bag {
+            for (key, given) in [
+                ("joint_states", m.joint_states.is_some()),
+                ("base_pose", m.base_pose.is_some()),
+                ("base_frame", m.base_frame.is_some()),
+                ("time", m.time.is_some()),
+                ("rate", m.rate.is_some()),
+                ("max_gap", m.max_gap.is_some()),
+            ] {
+                if given {
+                    return Err(self.invalid(
+                        format!("motion.{key}"),
+                        "only for a ROS 2 bag motion (`file = \"….mcap\"`)",
+                    ));
+                }
+            }
+            return Ok(None);
+        }
+        if model.is_none_or(|m| m.urdf.is_none()) {
+            return Err(self.invalid("motion.file", "a ROS 2 bag motion needs a [model] urdf"));
+        }
+        let joint_states = m.joint_states.clone().ok_or_else(|| {
+            self.invalid(
+                "motion.joint_states",
+                "a ROS 2 bag motion needs its sensor_msgs/msg/JointState topic",
+            )
+        })?;
+        let floating = model.and_then(|m| m.floating_base).unwrap_or(true);
+        if floating && m.base_pose.is_none() {
+            return Err(self.invalid(
+                "motion.base_pose",
+                "a floating base needs its pose topic (PoseStamped, Odometry, TransformStamped or /tf)",
+            ));
+        }
+        let log_time = match m.time.as_deref() {
+            None | Some("header_stamp") => false,
+            Some("log_time") => true,
+            Some(other) => {
+                return Err(self.invalid(
+                    "motion.time",
+                    format!("`{other}`: expected \"header_stamp\" or \"log_time\""),
+                ))
+            }
+        };
+        if let Some(r) = m.rate {
+            if !(r.is_finite() && r > 0.0 && r <= 1e6) {
+                return Err(self.invalid("motion.rate", format!("{r} Hz: must be in (0, 1e6]")));
+            }
+        }
+        if let Some(g) = m.max_gap {
+            if !(g.is_finite() && g >= 0.0) {
+                return Err(self.invalid("motion.max_gap", format!("{g} s: must be ≥ 0")));
+            }
+        }
+        Ok(Some(BagMotion {
+            joint_states,
+            base_pose: m.base_pose.clone(),
+            base_frame: m.base_frame.clone(),
+            log_time,
+            rate: m.rate,
+            max_gap: m.max_gap,
+        }))
     }
 
     fn check_body(
@@ -639,6 +748,15 @@ impl Checker {
                 .ok_or_else(|| self.invalid(key("sensor.file"), "missing"))?;
             self.path(&key("sensor.file"), f)
         };
+        if s.topic.is_some() && s.kind != "ft" {
+            return Err(self.invalid(
+                key("sensor.topic"),
+                format!(
+                    "not a key of a `{}` sensor (bags hold `ft` sensors)",
+                    s.kind
+                ),
+            ));
+        }
         let sensor = match s.kind.as_str() {
             "world_wrench" => {
                 for (name, given) in [
@@ -660,9 +778,33 @@ impl Checker {
                 }
             }
             "ft" => {
-                let link = s.link.clone().ok_or_else(|| {
-                    self.invalid(key("sensor.link"), "an `ft` sensor needs its link")
-                })?;
+                let sensor_file = file(&s)?;
+                let topic = match (&s.topic, is_bag(&sensor_file)) {
+                    (Some(t), true) => Some(t.clone()),
+                    (None, true) => {
+                        return Err(self.invalid(
+                            key("sensor.topic"),
+                            "an `ft` sensor in a ROS 2 bag needs its geometry_msgs/msg/WrenchStamped topic",
+                        ))
+                    }
+                    (Some(_), false) => {
+                        return Err(self.invalid(
+                            key("sensor.topic"),
+                            "only for a sensor in a ROS 2 bag (`file = \"….mcap\"`)",
+                        ))
+                    }
+                    (None, false) => None,
+                };
+                // In a bag the message's frame_id names the link unless `link` is given.
+                let link = match (s.link.clone(), &topic) {
+                    (Some(l), _) => l,
+                    (None, Some(_)) => String::new(),
+                    (None, None) => {
+                        return Err(
+                            self.invalid(key("sensor.link"), "an `ft` sensor needs its link")
+                        )
+                    }
+                };
                 let mass_below = s.mass_below.unwrap_or(0.0);
                 if !(mass_below.is_finite() && mass_below >= 0.0) {
                     return Err(self.invalid(key("sensor.mass_below"), "must be ≥ 0 kg"));
@@ -674,12 +816,13 @@ impl Checker {
                     return Err(self.invalid(key("sensor.bias"), "must be finite numbers"));
                 }
                 SensorSpec::ForceTorque {
-                    file: file(&s)?,
+                    file: sensor_file,
                     prefix,
                     link,
                     mass_below,
                     com_below,
                     bias,
+                    topic,
                 }
             }
             "force_plate" => {
