@@ -15,7 +15,8 @@
 //!   Savitzky–Golay), angular velocity of quaternion series.
 //! - [`resample`]: irregular signals onto one timeline (linear, slerp), with a status for gaps
 //!   and instants outside a signal's span.
-//! - [`zmp_series`]: the model ZMP over a whole motion, and its CSV output.
+//! - [`segments`]: whole-body quantities of a segment model (`SegmentModel::centroidal`).
+//! - [`zmp_series`]: the model ZMP over a whole motion (its CSV writer is `crate::io::zmp_csv`).
 
 pub mod centroidal;
 pub mod com;
@@ -23,4 +24,5 @@ pub mod differentiate;
 pub mod kinematics;
 pub mod resample;
 pub mod rnea;
+pub mod segments;
 pub mod zmp_series;
