@@ -274,7 +274,7 @@ pub trait JointMotion {
     /// Sample times, s.
     fn times(&self) -> &[f64];
     /// A state for `model` to be filled by [`JointMotion::fill_state`].
-    fn new_state(&self, model: &crate::model::Model) -> State;
+    fn new_state(&self, model: &Model) -> State;
     /// Writes sample `i` into `state`; false (state unchanged) when `i` is out of range or
     /// `state` has another size.
     fn fill_state(&self, i: usize, state: &mut State) -> bool;
