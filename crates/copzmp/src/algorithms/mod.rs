@@ -13,6 +13,8 @@
 //!   receive (minus the gravito-inertial wrench, Section III-B) and the joint torques.
 //! - [`differentiate`]: velocities and accelerations of sampled signals (central differences,
 //!   Savitzky–Golay), angular velocity of quaternion series.
+//! - [`resample`]: irregular signals onto one timeline (linear, slerp), with a status for gaps
+//!   and instants outside a signal's span.
 //! - [`segments`]: whole-body quantities of a segment model (`SegmentModel::centroidal`).
 //! - [`zmp_series`]: the model ZMP over a whole motion (its CSV writer is `crate::io::zmp_csv`).
 
@@ -20,6 +22,7 @@ pub mod centroidal;
 pub mod com;
 pub mod differentiate;
 pub mod kinematics;
+pub mod resample;
 pub mod rnea;
 pub mod segments;
 pub mod zmp_series;

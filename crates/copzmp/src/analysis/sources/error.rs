@@ -85,6 +85,9 @@ pub enum AnalysisError {
     /// The segment model or the segment motion is invalid.
     #[error(transparent)]
     Segments(#[from] SegmentError),
+    /// A ROS 2 bag (motion or F/T topics) could not be read or resampled.
+    #[error(transparent)]
+    Mcap(#[from] crate::io::mcap::McapReadError),
     /// A C3D file could not be read or has no usable force plates.
     #[error("{file}: {source}")]
     C3d {

@@ -26,20 +26,42 @@ pub struct ForceTorque {
 
 impl ForceTorque {
     /// The sensor of contact `i`: its columns, its model frame `link`, its bias and the point
-    /// mass below it (`mass_below` kg at `com_below`, sensor frame; none when 0).
+    /// mass below it (`mass_below` kg at `com_below`, sensor frame; none when 0). With `topic`,
+    /// the columns are that topic of the ROS 2 bag `file`, resampled onto the bag motion's
+    /// timeline, and an empty `link` is the messages' `header.frame_id`.
     #[allow(clippy::too_many_arguments)] // the fields of the trial's `[contact.sensor]`
     pub(crate) fn load(
         i: usize,
         file: &Path,
         prefix: &str,
         link: &str,
+        topic: Option<&str>,
         mass_below: f64,
         com_below: crate::spatial::Vec3,
         bias: [f64; 6],
         cx: &mut LoadContext<'_>,
     ) -> Result<Self, AnalysisError> {
-        let frame = cx.frame(format!("contact[{i}].sensor.link"), link)?;
-        let table = cx.table(file)?;
+        let (table, frame) = match topic {
+            None => (
+                cx.table(file)?,
+                cx.frame(format!("contact[{i}].sensor.link"), link)?,
+            ),
+            // A topic of a ROS 2 bag: its messages name the sensor frame unless `link` does.
+            Some(topic) => {
+                let key = format!("contact[{i}].sensor.topic");
+                let (table, frame_id) = cx.bag_table(key.clone(), file, topic, prefix)?;
+                let frame = if link.is_empty() {
+                    let frame_id = frame_id.to_owned();
+                    cx.frame(
+                        format!("{key} `{topic}` header.frame_id (or give `link`)"),
+                        &frame_id,
+                    )?
+                } else {
+                    cx.frame(format!("contact[{i}].sensor.link"), link)?
+                };
+                (table, frame)
+            }
+        };
         let columns = cx.columns(table, prefix, ["fx", "fy", "fz", "tx", "ty", "tz"])?;
         let mut sensor = FtSensor::new(Pose::identity()).with_bias(FtReading::from_array(bias));
         if mass_below > 0.0 {

@@ -18,6 +18,7 @@
 //! of `SensorSpec` (or `BodySpec`) in `io/trial.rs`, one arm in [`contact_source`] (or
 //! [`body_source`]), and its section in `docs/formats.md`.
 
+mod bag;
 mod error;
 mod recording;
 
@@ -168,6 +169,8 @@ pub struct LoadContext<'a> {
     tables: Vec<(PathBuf, Table)>,
     model: Option<(Model, String)>,
     c3ds: Vec<(PathBuf, ForcePlateSeries)>,
+    /// A ROS 2 bag motion and its F/T tables ([`bag`]).
+    bag: Option<bag::BagRead>,
 }
 
 impl<'a> LoadContext<'a> {
@@ -178,7 +181,47 @@ impl<'a> LoadContext<'a> {
             tables: Vec::new(),
             model,
             c3ds: Vec::new(),
+            bag: None,
         }
+    }
+
+    /// The table of F/T topic `topic` of bag `file` (columns `<prefix>.*`, on the bag motion's
+    /// timeline) and the messages' `header.frame_id`, or why there is none.
+    pub fn bag_table(
+        &self,
+        key: String,
+        file: &Path,
+        topic: &str,
+        prefix: &str,
+    ) -> Result<(usize, &str), AnalysisError> {
+        let unsupported = |what: &str| AnalysisError::Unsupported {
+            file: self.trial_file.clone(),
+            key: key.clone(),
+            what: what.to_owned(),
+        };
+        let Some(b) = &self.bag else {
+            return Err(unsupported(
+                "an F/T topic of a ROS 2 bag without a bag [motion] (its stamps need the bag's timeline)",
+            ));
+        };
+        let k = bag::table_key(file, topic, prefix);
+        let frame = b
+            .frames
+            .iter()
+            .find(|(p, _)| *p == k)
+            .map(|(_, f)| f.as_str())
+            .ok_or_else(|| unsupported("a topic that was not read"))?;
+        let table = self
+            .tables
+            .iter()
+            .position(|(p, _)| *p == k)
+            .ok_or_else(|| unsupported("a topic that was not read"))?;
+        Ok((table, frame))
+    }
+
+    /// The motion of a ROS 2 bag motion, once (for the URDF body).
+    fn take_bag_motion(&mut self) -> Option<Motion> {
+        self.bag.as_mut().and_then(|b| b.motion.take())
     }
 
     /// The index of the table of `path`, read once (time strictly increasing, ≥ 1 row).
@@ -287,11 +330,13 @@ pub fn contact_source(
             mass_below,
             com_below,
             bias,
+            topic,
         } => Box::new(ForceTorque::load(
             i,
             file,
             prefix,
             link,
+            topic.as_deref(),
             *mass_below,
             *com_below,
             *bias,

@@ -28,6 +28,11 @@ pub const SURFACE_TOLERANCE: f64 = 0.02;
 pub struct Recording {
     /// The trial.
     pub trial: Trial,
+    /// With a ROS 2 bag motion: the stamp of time 0, ns (since the epoch for wall-clock
+    /// stamps).
+    pub start_stamp_ns: Option<i64>,
+    /// What the readers warned about (joint names the model lacks, merged stamps).
+    pub warnings: Vec<String>,
     /// Sample times, s, strictly increasing.
     pub time: Vec<f64>,
     /// The tables read (each file once).
@@ -81,6 +86,7 @@ impl Recording {
         };
         let has_model = model.is_some();
         let mut cx = LoadContext::new(trial, model);
+        super::bag::load(&mut cx)?;
         let mut contacts = Vec::with_capacity(trial.contacts.len());
         let mut contact_planes = Vec::with_capacity(trial.contacts.len());
         let mut pending_surface: Vec<usize> = Vec::new();
@@ -104,6 +110,10 @@ impl Recording {
         }
         let body = body_source(trial.body.as_ref(), &mut cx)?;
         let trial_file = cx.trial_file.clone();
+        let (start_stamp_ns, warnings) = match cx.bag.take() {
+            Some(b) => (Some(b.start_ns), b.warnings),
+            None => (None, Vec::new()),
+        };
         let tables: Vec<Table> = cx.tables.into_iter().map(|(_, t)| t).collect();
         // The time base: the first CSV file read, else the body's own motion (a segment
         // motion; force plates are resampled at it).
@@ -146,6 +156,8 @@ impl Recording {
         drop(body_times);
         Ok(Self {
             trial: trial.clone(),
+            start_stamp_ns,
+            warnings,
             time,
             tables,
             contacts,

@@ -37,7 +37,10 @@ impl UrdfBody {
             });
         };
         let file = motion.display().to_string();
-        let motion = Motion::read_csv(&model, motion, Scheme::CentralDifference)?;
+        let motion = match cx.take_bag_motion() {
+            Some(m) => m, // a ROS 2 bag motion, read by `sources::bag`
+            None => Motion::read_csv(&model, motion, Scheme::CentralDifference)?,
+        };
         Ok(Self {
             model,
             motion,
