@@ -46,7 +46,8 @@ pub(crate) fn analyze_trial<'py>(
             &spec.path.display().to_string(),
             &recording.time,
             &names,
-        );
+        )
+        .with_origin(recording.start_stamp_ns, &recording.warnings);
         let header = copzmp::analysis::output::header(&names);
         let col_names: Vec<String> = header.split(',').map(str::to_owned).collect();
         let mut cols: Vec<Column> = col_names
