@@ -3,7 +3,7 @@
 //! Honda's virtual ZMP, ZMP on the virtual plane). Seeded, fixed inputs.
 
 use copzmp::analysis::phase::DoubleSupport;
-use copzmp::analysis::pipeline::ContactResult;
+use copzmp::analysis::pipeline::{ContactResult, SampleInput};
 use copzmp::analysis::{Pipeline, Status};
 use copzmp::balance::{gravito_inertial_wrench, STANDARD_GRAVITY};
 use copzmp::spatial::{Plane, Point3, Pose, Vec3, Wrench};
@@ -43,19 +43,21 @@ fn bench(c: &mut Criterion) {
         ("sample_one_plane", [floor, floor]),
         ("sample_two_planes", [floor, plate]),
     ] {
-        let p = Pipeline::with_footprints(planes.to_vec(), vec![foot(), foot()], 5.0);
+        let p = Pipeline::with_footprints(planes.to_vec(), vec![foot(), foot()], 5.0).unwrap();
         let mut contacts = [ContactResult::EMPTY; 2];
         let mut reference = floor;
         let wrenches: [Result<Wrench, Status>; 2] = [Ok(left), Ok(right)];
         c.bench_function(name, |b| {
             b.iter(|| {
                 black_box(p.sample(
-                    0,
-                    0.1,
-                    black_box(&wrenches),
-                    &gi,
-                    &soles,
-                    Some(&ds),
+                    &SampleInput {
+                        index: 0,
+                        time: 0.1,
+                        wrenches: black_box(&wrenches),
+                        gravito_inertial: &gi,
+                        soles: &soles,
+                        double_support: Some(&ds),
+                    },
                     &mut contacts,
                     &mut reference,
                 ))

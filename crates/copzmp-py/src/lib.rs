@@ -1403,7 +1403,8 @@ fn analyze_trial<'py>(
         let recording = Recording::load(&spec).map_err(|e| ("file", chain(&e)))?;
         let names: Vec<String> = spec.contacts.iter().map(|c| c.name.clone()).collect();
         // The same pipeline as `copzmp analyze` (ZMP support area on when a contact has friction).
-        let pipeline = copzmp::analysis::batch::pipeline_for(&recording, zmp_area);
+        let pipeline = copzmp::analysis::batch::pipeline_for(&recording, zmp_area)
+            .map_err(|e| ("file", chain(&e)))?;
         let n = recording.samples();
         let mut summary = SummaryBuilder::new(
             &spec.name,

@@ -8,7 +8,7 @@ use std::cell::Cell;
 use std::path::{Path, PathBuf};
 
 use copzmp::analysis::output::write_row;
-use copzmp::analysis::pipeline::ContactResult;
+use copzmp::analysis::pipeline::{ContactResult, SampleInput};
 use copzmp::analysis::summary::SummaryBuilder;
 use copzmp::analysis::{Phase, Pipeline, Recording, Status};
 use copzmp::io::trial::Trial;
@@ -52,7 +52,7 @@ fn vertical(force: f64, x: f64, y: f64) -> Result<Wrench, Status> {
 #[test]
 fn margin_is_the_distance_to_the_support_polygon_edge() {
     let floor = Plane::horizontal(0.0);
-    let p = Pipeline::with_footprints(vec![floor, floor], vec![foot(), foot()], 5.0);
+    let p = Pipeline::with_footprints(vec![floor, floor], vec![foot(), foot()], 5.0).unwrap();
     let soles = [
         Some(Pose::translation(0.0, 0.1, 0.0)),
         Some(Pose::translation(0.0, -0.1, 0.0)),
@@ -61,12 +61,14 @@ fn margin_is_the_distance_to_the_support_polygon_edge() {
     let mut reference = floor;
     let mut run = |left: Result<Wrench, Status>, right: Result<Wrench, Status>| {
         p.sample(
-            0,
-            0.0,
-            &[left, right],
-            &Err(Status::NoBody),
-            &soles,
-            None,
+            &SampleInput {
+                index: 0,
+                time: 0.0,
+                wrenches: &[left, right],
+                gravito_inertial: &Err(Status::NoBody),
+                soles: &soles,
+                double_support: None,
+            },
             &mut contacts,
             &mut reference,
         )
@@ -86,12 +88,14 @@ fn margin_is_the_distance_to_the_support_polygon_edge() {
     assert!((s.margin.unwrap() + 0.05).abs() < 1e-12);
     // Without a sole pose there is no polygon: the margin says why.
     let s = p.sample(
-        0,
-        0.0,
-        &[vertical(400.0, 0.0, 0.1), vertical(0.0, 0.0, 0.0)],
-        &Err(Status::NoBody),
-        &[None, None],
-        None,
+        &SampleInput {
+            index: 0,
+            time: 0.0,
+            wrenches: &[vertical(400.0, 0.0, 0.1), vertical(0.0, 0.0, 0.0)],
+            gravito_inertial: &Err(Status::NoBody),
+            soles: &[None, None],
+            double_support: None,
+        },
         &mut contacts,
         &mut reference,
     );
@@ -137,7 +141,7 @@ fn example_trials_ft_cop_matches_contact_truth() {
         };
         let cops = |trial: &Trial| {
             let rec = Recording::load(trial).unwrap();
-            let p = Pipeline::new(rec.contact_planes.clone(), trial.min_normal_force);
+            let p = Pipeline::new(rec.contact_planes.clone(), trial.min_normal_force).unwrap();
             let mut out = Vec::new();
             p.run::<()>(&rec, |s, _, _| {
                 out.push(s.cop.ok().map(|c| c.point));
@@ -181,7 +185,8 @@ fn the_per_sample_path_does_not_allocate() {
         rec.contact_planes.clone(),
         trial.contacts.iter().map(|c| c.footprint.clone()).collect(),
         trial.min_normal_force,
-    );
+    )
+    .unwrap();
     let names: Vec<String> = trial.contacts.iter().map(|c| c.name.clone()).collect();
     let mut ws = rec.workspace();
     let mut contacts = vec![ContactResult::EMPTY; names.len()];
@@ -193,12 +198,14 @@ fn the_per_sample_path_does_not_allocate() {
     for s in 0..rec.samples() {
         rec.load_sample(s, &mut ws);
         let r = p.sample(
-            s,
-            rec.time[s],
-            &ws.wrenches,
-            &ws.gravito_inertial,
-            &ws.soles,
-            None,
+            &SampleInput {
+                index: s,
+                time: rec.time[s],
+                wrenches: &ws.wrenches,
+                gravito_inertial: &ws.gravito_inertial,
+                soles: &ws.soles,
+                double_support: None,
+            },
             &mut contacts,
             &mut reference,
         );
@@ -226,8 +233,9 @@ fn the_per_sample_path_does_not_allocate() {
 fn zmp_area_margin_on_flat_ground_is_the_footprint_margin() {
     use copzmp::balance::{gravito_inertial_wrench, STANDARD_GRAVITY};
     let floor = Plane::horizontal(0.0);
-    let p =
-        Pipeline::with_footprints(vec![floor], vec![foot()], 5.0).with_zmp_area(vec![Some(10.0)]);
+    let p = Pipeline::with_footprints(vec![floor], vec![foot()], 5.0)
+        .unwrap()
+        .with_zmp_area(vec![Some(10.0)]);
     let soles = [Some(Pose::translation(0.0, 0.1, 0.0))];
     let gi = Ok(gravito_inertial_wrench(
         40.0,
@@ -239,12 +247,14 @@ fn zmp_area_margin_on_flat_ground_is_the_footprint_margin() {
     let mut contacts = [ContactResult::EMPTY; 1];
     let mut reference = floor;
     let s = p.sample(
-        0,
-        0.0,
-        &[vertical(392.4, 0.04, 0.11)],
-        &gi,
-        &soles,
-        None,
+        &SampleInput {
+            index: 0,
+            time: 0.0,
+            wrenches: &[vertical(392.4, 0.04, 0.11)],
+            gravito_inertial: &gi,
+            soles: &soles,
+            double_support: None,
+        },
         &mut contacts,
         &mut reference,
     );
@@ -260,5 +270,54 @@ fn zmp_area_margin_on_flat_ground_is_the_footprint_margin() {
     assert_eq!(
         p.zmp_area_margin(&s, &soles, &[None], &gi),
         Err(Status::NoFriction)
+    );
+}
+
+/// The column sink (Python's numpy columns) holds what the CSV sink writes, cell for cell: the
+/// same names, numbers equal to the shortest round-trip text, NaN for an empty cell, codes the
+/// same text. Both filled in one pass (a tuple of sinks).
+#[test]
+fn column_sink_equals_the_csv_cell_for_cell() {
+    use copzmp::analysis::batch::pipeline_for;
+    use copzmp::analysis::sinks::{ColumnData, ColumnSink, CsvSink};
+    let Ok(trial) = Trial::read(&examples().join("slope.toml")) else {
+        println!("skipped: examples/slope.toml not found");
+        return;
+    };
+    let rec = Recording::load(&trial).unwrap();
+    let p = pipeline_for(&rec, false).unwrap();
+    let names: Vec<String> = trial.contacts.iter().map(|c| c.name.clone()).collect();
+    let mut csv = CsvSink::new(Vec::new(), &names).unwrap();
+    let mut columns = ColumnSink::new(&names, rec.samples());
+    p.run_into(&rec, &mut (&mut csv, &mut columns)).unwrap();
+    let text = String::from_utf8(csv.into_inner()).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(header, columns.names());
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), rec.samples());
+    let (mut numbers, mut empty, mut codes) = (0, 0, 0);
+    for (j, column) in columns.columns().iter().enumerate() {
+        for (i, row) in rows.iter().enumerate() {
+            let cell = row[j];
+            match column {
+                ColumnData::Numbers(v) if cell.is_empty() => {
+                    assert!(v[i].is_nan(), "{}[{i}]", header[j]);
+                    empty += 1;
+                }
+                ColumnData::Numbers(v) => {
+                    assert_eq!(v[i], cell.parse::<f64>().unwrap(), "{}[{i}]", header[j]);
+                    numbers += 1;
+                }
+                ColumnData::Codes(v, table) => {
+                    assert_eq!(table[v[i] as usize], cell, "{}[{i}]", header[j]);
+                    codes += 1;
+                }
+            }
+        }
+    }
+    assert!(
+        numbers > 0 && empty > 0 && codes > 0,
+        "{numbers} {empty} {codes}"
     );
 }

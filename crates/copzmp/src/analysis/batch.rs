@@ -7,10 +7,11 @@ use std::time::Instant;
 
 use rayon::prelude::*;
 
-use super::output::{header, write_row, write_summary};
+use super::output::write_summary;
 use super::pipeline::Pipeline;
 use super::plots::{write_plots, PlotData};
 use super::report::write_report;
+use super::sinks::CsvSink;
 use super::sources::{AnalysisError, Recording};
 use super::summary::{Summary, SummaryBuilder};
 use crate::io::atomic::write_atomically;
@@ -99,21 +100,28 @@ pub fn analyze_trial(
 /// use copzmp::io::trial::Trial;
 /// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/flat.toml");
 /// let recording = Recording::load(&Trial::read(&path).unwrap()).unwrap();
-/// assert!(pipeline_for(&recording, true).zmp_area_friction().is_some()); // the soles have friction
-/// assert!(pipeline_for(&recording, false).zmp_area_friction().is_none());
+/// assert!(pipeline_for(&recording, true).unwrap().zmp_area_friction().is_some()); // the soles have friction
+/// assert!(pipeline_for(&recording, false).unwrap().zmp_area_friction().is_none());
 /// ```
-pub fn pipeline_for(recording: &Recording, zmp_area: bool) -> Pipeline {
+pub fn pipeline_for(recording: &Recording, zmp_area: bool) -> Result<Pipeline, AnalysisError> {
     let trial = &recording.trial;
     let pipeline = Pipeline::with_footprints(
         recording.contact_planes.clone(),
         trial.contacts.iter().map(|c| c.footprint.clone()).collect(),
         trial.min_normal_force,
-    );
-    if zmp_area && trial.contacts.iter().any(|c| c.friction.is_some()) {
-        pipeline.with_zmp_area(trial.contacts.iter().map(|c| c.friction).collect())
-    } else {
-        pipeline
-    }
+    )
+    .map_err(|e| AnalysisError::Unsupported {
+        file: trial.path.display().to_string(),
+        key: "contact".to_owned(),
+        what: e.to_string(),
+    })?;
+    Ok(
+        if zmp_area && trial.contacts.iter().any(|c| c.friction.is_some()) {
+            pipeline.with_zmp_area(trial.contacts.iter().map(|c| c.friction).collect())
+        } else {
+            pipeline
+        },
+    )
 }
 
 /// [`analyze_trial`] on a recording already loaded (`read` is the seconds loading took, for the
@@ -132,7 +140,7 @@ pub fn analyze_recording(
     };
     std::fs::create_dir_all(out_dir).map_err(io(out_dir))?;
     let names: Vec<String> = trial.contacts.iter().map(|c| c.name.clone()).collect();
-    let pipeline = pipeline_for(recording, options.zmp_area);
+    let pipeline = pipeline_for(recording, options.zmp_area)?;
     let n = recording.samples();
 
     let compute = if options.time_compute {
@@ -156,34 +164,20 @@ pub fn analyze_recording(
         &recording.time,
         &names,
     );
-    let mut plot = PlotData::new(n, &names);
+    let mut plot = options.plots.then(|| PlotData::new(n, &names));
     let csv_path = out_dir.join("timeseries.csv");
     let step = (n / 100).max(1 << 12);
+    let mut progress_sink = Progress(|i| {
+        if i % step == 0 {
+            progress(i, n);
+        }
+    });
     write_atomically(&csv_path, |w| {
-        use std::io::Write;
-        writeln!(w, "{}", header(&names))?;
-        pipeline.run(recording, |s, contacts, ws| {
-            write_row(w, s, contacts, &names)?;
-            summary.add(s, contacts);
-            if options.plots {
-                plot.add(s, contacts);
-                plot.add_support(s, || {
-                    pipeline.support_polygon(s.loaded, &ws.soles, &s.plane)
-                });
-                if let Some(friction) = pipeline.zmp_area_friction() {
-                    plot.add_zmp_area(s, n, || {
-                        pipeline
-                            .zmp_area(s, &ws.soles, friction, &ws.gravito_inertial)
-                            .ok()
-                            .map(|m| m.area.polygon)
-                    });
-                }
-            }
-            if s.index % step == 0 {
-                progress(s.index, n);
-            }
-            Ok::<(), std::io::Error>(())
-        })
+        let mut csv = CsvSink::new(w, &names)?;
+        pipeline.run_into(
+            recording,
+            &mut (&mut csv, &mut summary, &mut plot, &mut progress_sink),
+        )
     })
     .map_err(io(&csv_path))?;
     progress(n, n);
@@ -194,8 +188,8 @@ pub fn analyze_recording(
     let mut files = vec![csv_path, json];
 
     let t = Instant::now();
-    if options.plots {
-        let plots = write_plots(out_dir, &plot).map_err(|e| AnalysisError::Io {
+    if let Some(plot) = &plot {
+        let plots = write_plots(out_dir, plot).map_err(|e| AnalysisError::Io {
             path: out_dir.to_path_buf(),
             source: std::io::Error::other(e.to_string()),
         })?;
@@ -371,4 +365,14 @@ fn write_summary_table(
         }
     }
     Ok(())
+}
+
+/// A sink that reports the index of each sample (for progress bars).
+struct Progress<F: FnMut(usize)>(F);
+
+impl<F: FnMut(usize)> super::sinks::Sink for Progress<F> {
+    fn sample(&mut self, s: &super::sinks::SampleView<'_>) -> std::io::Result<()> {
+        (self.0)(s.result.index);
+        Ok(())
+    }
 }

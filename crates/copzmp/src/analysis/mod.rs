@@ -7,7 +7,8 @@
 //!   whole-body gravito-inertial wrench (a *body source*), one file per kind of source;
 //! - [`phase`] finds which contacts are loaded and the double-support intervals;
 //! - [`pipeline`] computes each sample (allocation-free, Model/Data style);
-//! - [`summary`] reduces the samples; [`output`] writes the time-series CSV and `summary.json`;
+//! - [`sinks`] receive the samples: the time-series CSV, the [`summary`], the [`plots`]
+//!   series, in-memory columns; [`output`] writes `summary.json`;
 //!   [`plots`] draws SVG and PNG figures; [`report`] writes `report.html`;
 //! - [`batch`] runs several trials in parallel.
 //!
@@ -19,12 +20,14 @@ pub mod phase;
 pub mod pipeline;
 pub mod plots;
 pub mod report;
+pub mod sinks;
 pub mod sources;
 pub mod summary;
 
 pub use batch::{analyze_trial, AnalysisOptions, TrialOutcome};
 pub use phase::Phase;
-pub use pipeline::{ContactResult, Pipeline, SampleResult, Terrain};
+pub use pipeline::{ContactResult, Pipeline, PipelineError, SampleInput, SampleResult, Terrain};
+pub use sinks::{ColumnSink, CsvSink, Sink};
 pub use sources::{AnalysisError, Recording};
 
 /// The former name of [`sources`] (kept so that `analysis::source::…` paths still work).
@@ -122,6 +125,53 @@ impl From<Undefined> for Status {
     }
 }
 
+/// Every status code the library writes, in one list: index `k` of a status array (Python)
+/// means `STATUS_CODES[k]`. `ok` (0) is a defined value; then the codes of
+/// [`Undefined`](crate::balance::Undefined), [`Status`], `balance::CombineError`,
+/// `support::ZmpAreaError`, and `no_axis` for a wrench without the requested axis. The last,
+/// `unknown`, stands for a code added to the library after a caller's copy of this table.
+pub const STATUS_CODES: [&str; 25] = [
+    "ok",
+    "no_contact",
+    "non_finite",
+    "opposed_planes",
+    "weight_out_of_range",
+    "no_axis",
+    "missing_data",
+    "flight",
+    "no_body",
+    "not_applicable",
+    "too_many_planes",
+    "no_footprint",
+    "more_than_two_planes",
+    "no_contact_surface",
+    "com_not_above_plane",
+    "infeasible",
+    "unbounded",
+    "solver_failed",
+    "bad_plane",
+    "polygon",
+    "too_many_generators",
+    "lp_budget",
+    "contact",
+    "bad_tolerance",
+    "unknown",
+];
+
+/// The index of `code` in [`STATUS_CODES`] (the last, `unknown`, for a code not in it).
+///
+/// ```
+/// use copzmp::analysis::{status_index, STATUS_CODES};
+/// assert_eq!(STATUS_CODES[status_index("flight")], "flight");
+/// assert_eq!(status_index("new_code"), STATUS_CODES.len() - 1);
+/// ```
+pub fn status_index(code: &str) -> usize {
+    STATUS_CODES
+        .iter()
+        .position(|c| *c == code)
+        .unwrap_or(STATUS_CODES.len() - 1)
+}
+
 /// The status code of a result: `ok` or the status's code.
 ///
 /// ```
@@ -133,5 +183,21 @@ pub fn status_code<T>(r: &Result<T, Status>) -> &'static str {
     match r {
         Ok(_) => "ok",
         Err(s) => s.code(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Status, STATUS_CODES};
+
+    /// Every code of [`Status`] is in the one list, and the list has no duplicate.
+    #[test]
+    fn the_status_list_holds_every_status_once() {
+        for s in Status::ALL {
+            assert!(STATUS_CODES.contains(&s.code()), "{} missing", s.code());
+        }
+        for (i, c) in STATUS_CODES.iter().enumerate() {
+            assert!(!STATUS_CODES[..i].contains(c), "{c} twice");
+        }
     }
 }

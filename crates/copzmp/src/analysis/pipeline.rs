@@ -12,9 +12,10 @@ use super::phase::{double_support_intervals, DoubleSupport, Phase};
 use super::sources::{Recording, Workspace};
 use super::Status;
 use crate::balance::{
-    center_of_pressure, coincidence, moment_normal_angle, pseudo_cop_zmp, virtual_plane,
-    virtual_zmp_honda, zero_moment_point, PlaneContact, TerrainCase, VirtualZmpHonda,
+    center_of_pressure, coincidence, pseudo_cop_zmp, virtual_plane, virtual_zmp_honda,
+    zero_moment_point, PlaneContact, TerrainCase, VirtualZmpHonda,
 };
+pub use crate::balance::{violation_angle, MOMENT_NOISE_LENGTH};
 use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
 use crate::support::{PlaneFrame, SupportPolygon};
 
@@ -121,6 +122,26 @@ pub struct SampleResult {
     pub zmp_area_margin: Result<f64, Status>,
 }
 
+impl SampleResult {
+    /// A sample with nothing computed (to size buffers and list columns).
+    pub fn empty() -> SampleResult {
+        SampleResult {
+            index: 0,
+            time: 0.0,
+            loaded: 0,
+            phase: Phase::Flight,
+            terrain: Terrain::None,
+            plane: Plane::horizontal(0.0),
+            cop: Err(Status::MissingData),
+            honda: Err(Status::MissingData),
+            zmp: Err(Status::MissingData),
+            agreement: Err(Status::MissingData),
+            margin: Err(Status::MissingData),
+            zmp_area_margin: Err(Status::MissingData),
+        }
+    }
+}
+
 /// The immutable per-trial part of the pipeline: the contacts' planes and the threshold.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pipeline {
@@ -135,11 +156,88 @@ pub struct Pipeline {
 }
 
 /// One plane's share of a sample: the total wrench of its loaded contacts.
-#[derive(Clone, Copy)]
-struct Group {
-    id: usize,
-    wrench: Wrench,
-    contacts: u64,
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlaneGroup {
+    /// The lowest index of a contact on this plane.
+    pub id: usize,
+    /// Total wrench of the plane's loaded contacts, world frame.
+    pub wrench: Wrench,
+    /// The plane's loaded contacts (bit `i` for contact `i`).
+    pub contacts: u64,
+}
+
+/// The most contacts a pipeline takes: the loaded set of a sample is a `u64` bit mask.
+pub const MAX_CONTACTS: usize = 64;
+
+/// Why a pipeline cannot be built.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum PipelineError {
+    /// More contacts than [`MAX_CONTACTS`].
+    #[error("{contacts} contacts: at most {MAX_CONTACTS} are supported (the loaded set of a sample is a 64-bit mask)")]
+    TooManyContacts {
+        /// Contacts given.
+        contacts: usize,
+    },
+    /// A list of per-contact values whose length is not the number of contacts.
+    #[error("{what}: {found} values for {contacts} contacts")]
+    Length {
+        /// Which list.
+        what: &'static str,
+        /// Its length.
+        found: usize,
+        /// Contacts.
+        contacts: usize,
+    },
+}
+
+/// The inputs of one sample of [`Pipeline::sample`].
+#[derive(Debug, Clone, Copy)]
+pub struct SampleInput<'a> {
+    /// Sample index.
+    pub index: usize,
+    /// Time, s.
+    pub time: f64,
+    /// The wrench of each contact (`wrenches[i]` for contact `i`), world frame, any reference
+    /// point.
+    pub wrenches: &'a [Result<Wrench, Status>],
+    /// The gravito-inertial wrench of the whole body (eqs. 8–9), world frame.
+    pub gravito_inertial: &'a Result<Wrench, Status>,
+    /// `world_from_sole` of each contact when known (for the support polygon of the
+    /// footprints).
+    pub soles: &'a [Option<Pose>],
+    /// The double-support interval the sample belongs to, if any (for Honda's weight).
+    pub double_support: Option<&'a DoubleSupport>,
+}
+
+/// Step 1 of a sample ([`Pipeline::contact_step`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ContactStep {
+    /// Loaded contacts: bit `i` for contact `i`.
+    pub loaded: u64,
+    /// The loaded contacts' totals on their (at most two) planes.
+    pub groups: [Option<PlaneGroup>; 2],
+    /// The loaded contacts lie on more than two planes.
+    pub many_planes: bool,
+    /// Some contact's wrench was missing ([`Status::MissingData`]).
+    pub missing: bool,
+    /// Sum of the wrenches of every contact with data, loaded or not.
+    pub all: Option<Wrench>,
+}
+
+/// Step 2 of a sample ([`Pipeline::net_point_step`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NetPoint {
+    /// Geometry of the loaded contacts.
+    pub terrain: Terrain,
+    /// The plane of the CoP and ZMP (the reference plane without one).
+    pub plane: Plane,
+    /// Total wrench of the loaded contacts, when a net point is defined.
+    pub total: Option<Wrench>,
+    /// Net CoP or pseudo-CoP-ZMP.
+    pub cop: Result<NetCop, Status>,
+    /// Honda's virtual ZMP.
+    pub honda: Result<VirtualZmpHonda, Status>,
 }
 
 impl Pipeline {
@@ -150,10 +248,11 @@ impl Pipeline {
     /// ```
     /// use copzmp::analysis::Pipeline;
     /// use copzmp::spatial::Plane;
-    /// let p = Pipeline::new(vec![Plane::horizontal(0.0), Plane::horizontal(0.0)], 5.0);
+    /// let p = Pipeline::new(vec![Plane::horizontal(0.0), Plane::horizontal(0.0)], 5.0).unwrap();
     /// assert_eq!(p.contacts(), 2);
+    /// assert!(Pipeline::new(vec![Plane::horizontal(0.0); 65], 5.0).unwrap_err().to_string().contains("at most 64"));
     /// ```
-    pub fn new(planes: Vec<Plane>, min_normal_force: f64) -> Self {
+    pub fn new(planes: Vec<Plane>, min_normal_force: f64) -> Result<Self, PipelineError> {
         let k = planes.len();
         Self::with_footprints(planes, vec![Vec::new(); k], min_normal_force)
     }
@@ -165,14 +264,26 @@ impl Pipeline {
     /// use copzmp::analysis::Pipeline;
     /// use copzmp::spatial::Plane;
     /// let square = vec![[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]];
-    /// let p = Pipeline::with_footprints(vec![Plane::horizontal(0.0)], vec![square], 5.0);
+    /// let p = Pipeline::with_footprints(vec![Plane::horizontal(0.0)], vec![square], 5.0).unwrap();
     /// assert_eq!(p.contacts(), 1);
     /// ```
     pub fn with_footprints(
         planes: Vec<Plane>,
         footprints: Vec<Vec<[f64; 2]>>,
         min_normal_force: f64,
-    ) -> Self {
+    ) -> Result<Self, PipelineError> {
+        if planes.len() > MAX_CONTACTS {
+            return Err(PipelineError::TooManyContacts {
+                contacts: planes.len(),
+            });
+        }
+        if footprints.len() != planes.len() {
+            return Err(PipelineError::Length {
+                what: "footprints",
+                found: footprints.len(),
+                contacts: planes.len(),
+            });
+        }
         let mut plane_group = Vec::with_capacity(planes.len());
         for (i, p) in planes.iter().enumerate() {
             let group = planes[..i]
@@ -181,13 +292,13 @@ impl Pipeline {
                 .unwrap_or(i);
             plane_group.push(group);
         }
-        Self {
+        Ok(Self {
             zmp_area: None,
             planes,
             footprints,
             plane_group,
             min_normal_force,
-        }
+        })
     }
 
     /// The same pipeline computing, in [`Pipeline::run`], the margin of the ZMP to the pendular
@@ -197,7 +308,7 @@ impl Pipeline {
     /// ```
     /// use copzmp::analysis::Pipeline;
     /// use copzmp::spatial::Plane;
-    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0).with_zmp_area(vec![Some(0.8)]);
+    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0).unwrap().with_zmp_area(vec![Some(0.8)]);
     /// assert_eq!(p.contacts(), 1);
     /// ```
     pub fn with_zmp_area(mut self, friction: Vec<Option<f64>>) -> Self {
@@ -215,7 +326,7 @@ impl Pipeline {
     /// ```
     /// use copzmp::analysis::Pipeline;
     /// use copzmp::spatial::{Plane, Point3, Vec3, Wrench};
-    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0);
+    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0).unwrap();
     /// let w = Wrench::force_at(Vec3::new(0.0, 0.0, 100.0), Point3::new(0.1, 0.0, 0.0)).at(Point3::origin());
     /// let c = p.contact(0, &Ok(w));
     /// assert!(c.loaded && (c.cop.unwrap().x - 0.1).abs() < 1e-12);
@@ -252,54 +363,95 @@ impl Pipeline {
         }
     }
 
-    /// One sample: from the contact wrenches (`wrenches[i]` for contact `i`, world frame, any
-    /// reference point), the gravito-inertial wrench and the double-support interval the sample
-    /// belongs to (for Honda's weight), fills `contacts` (one per contact) and returns the
-    /// sample's result. `reference_plane` is the plane used when no contact is loaded; it is
-    /// updated to the plane of each sample with contacts. `soles[i]` is `world_from_sole` of
-    /// contact `i` when known (for the support polygon of the footprints).
+    /// One sample, in named steps: [`Pipeline::contact_step`] (eq. 13 per contact, loaded
+    /// contacts grouped by plane), [`Pipeline::net_point_step`] (the net CoP, or the
+    /// pseudo-CoP-ZMP of eqs. 25–35 and Honda's virtual ZMP), [`Pipeline::zmp_step`] (eq. 20 on
+    /// the sample's plane), [`Pipeline::agreement_step`] (eqs. 18, 22) and the support-polygon
+    /// margin. Fills `contacts` (one per contact) and returns the sample's result.
+    /// `reference_plane` is the plane used when no contact is loaded; it is updated to the plane
+    /// of each sample with contacts. Allocates nothing.
     ///
     /// ```
-    /// use copzmp::analysis::{pipeline::ContactResult, Phase, Pipeline, Terrain};
+    /// use copzmp::analysis::pipeline::{ContactResult, SampleInput};
+    /// use copzmp::analysis::{Phase, Pipeline, Terrain};
     /// use copzmp::balance::{gravito_inertial_wrench, STANDARD_GRAVITY};
     /// use copzmp::spatial::{Plane, Point3, Vec3, Wrench};
-    /// let p = Pipeline::new(vec![Plane::horizontal(0.0), Plane::horizontal(0.0)], 5.0);
+    /// let p = Pipeline::new(vec![Plane::horizontal(0.0), Plane::horizontal(0.0)], 5.0).unwrap();
     /// let left = Wrench::force_at(Vec3::new(0.0, 0.0, 300.0), Point3::new(0.0, 0.1, 0.0));
     /// let right = Wrench::force_at(Vec3::new(0.0, 0.0, 100.0), Point3::new(0.0, -0.1, 0.0));
     /// let gi = gravito_inertial_wrench(400.0 / 9.81, Point3::new(0.0, 0.05, 0.9), Vec3::zeros(), Vec3::zeros(), STANDARD_GRAVITY);
     /// let mut contacts = [ContactResult::EMPTY; 2];
     /// let mut reference = Plane::horizontal(0.0);
-    /// let s = p.sample(0, 0.0, &[Ok(left), Ok(right)], &Ok(gi), &[None, None], None, &mut contacts, &mut reference);
+    /// let input = SampleInput {
+    ///     index: 0,
+    ///     time: 0.0,
+    ///     wrenches: &[Ok(left), Ok(right)],
+    ///     gravito_inertial: &Ok(gi),
+    ///     soles: &[None, None],
+    ///     double_support: None,
+    /// };
+    /// let s = p.sample(&input, &mut contacts, &mut reference);
     /// assert_eq!((s.phase, s.terrain), (Phase::Double, Terrain::OnePlane));
     /// assert!((s.cop.unwrap().point.y - 0.05).abs() < 1e-12);
     /// assert!(s.agreement.unwrap().distance < 1e-9);
     /// ```
-    #[allow(clippy::too_many_arguments)]
     pub fn sample(
         &self,
-        index: usize,
-        time: f64,
-        wrenches: &[Result<Wrench, Status>],
-        gravito_inertial: &Result<Wrench, Status>,
-        soles: &[Option<Pose>],
-        double_support: Option<&DoubleSupport>,
+        input: &SampleInput<'_>,
         contacts: &mut [ContactResult],
         reference_plane: &mut Plane,
     ) -> SampleResult {
-        let mut loaded = 0u64;
-        let mut groups = [None::<Group>; 2];
-        let mut many_planes = false;
-        let mut missing = false;
+        let step = self.contact_step(input.wrenches, contacts);
+        let net = self.net_point_step(&step, input, reference_plane);
+        if net.terrain != Terrain::None && net.terrain != Terrain::ManyPlanes {
+            *reference_plane = net.plane;
+        }
+        let zmp = self.zmp_step(input.gravito_inertial, &net.plane);
+        let agreement = self.agreement_step(&net, &zmp, step.all, input.gravito_inertial);
+        let margin = match &net.cop {
+            Ok(c) => self.margin(step.loaded, input.soles, &net.plane, &c.point),
+            Err(s) => Err(*s),
+        };
+        SampleResult {
+            index: input.index,
+            time: input.time,
+            loaded: step.loaded,
+            phase: Phase::of_mask(step.loaded),
+            terrain: net.terrain,
+            plane: net.plane,
+            cop: net.cop,
+            honda: net.honda,
+            zmp,
+            agreement,
+            margin,
+            zmp_area_margin: Err(Status::NotRequested),
+        }
+    }
+
+    /// Step 1 of [`Pipeline::sample`]: eq. (13) for each contact (into `contacts`), and the
+    /// loaded contacts' total wrench per plane (at most two planes; more is flagged).
+    #[inline]
+    pub fn contact_step(
+        &self,
+        wrenches: &[Result<Wrench, Status>],
+        contacts: &mut [ContactResult],
+    ) -> ContactStep {
+        let mut step = ContactStep {
+            loaded: 0,
+            groups: [None; 2],
+            many_planes: false,
+            missing: false,
+            all: None,
+        };
         // Every contact with data, loaded or not, for the Newton–Euler residuals (a foot below
         // the threshold still carries its few newtons).
-        let mut all: Option<Wrench> = None;
         for (i, (w, out)) in wrenches.iter().zip(contacts.iter_mut()).enumerate() {
             *out = self.contact(i, w);
             if matches!(w, Err(Status::MissingData)) {
-                missing = true;
+                step.missing = true;
             }
             if let Ok(w) = w {
-                all = Some(match all {
+                step.all = Some(match step.all {
                     Some(a) => a.plus(w),
                     None => *w,
                 });
@@ -307,40 +459,63 @@ impl Pipeline {
             let (Ok(w), Ok(cop)) = (w, out.cop) else {
                 continue;
             };
-            loaded |= 1 << i;
+            step.loaded |= 1 << i;
             let id = self.plane_group[i];
-            let slot = groups.iter_mut().find(|g| g.is_none_or(|g| g.id == id));
+            let slot = step
+                .groups
+                .iter_mut()
+                .find(|g| g.is_none_or(|g| g.id == id));
             match slot {
                 Some(Some(g)) => {
                     g.wrench = g.wrench.plus(w);
                     g.contacts |= 1 << i;
                 }
                 Some(empty) => {
-                    *empty = Some(Group {
+                    *empty = Some(PlaneGroup {
                         id,
                         wrench: w.at(cop), // a reference point near the data, for precision
                         contacts: 1 << i,
                     })
                 }
-                None => many_planes = true,
+                None => step.many_planes = true,
             }
         }
-        let phase = Phase::of_mask(loaded);
+        step
+    }
+
+    /// Step 2 of [`Pipeline::sample`]: the geometry of the loaded contacts and the net contact
+    /// point: the net CoP on one plane (eq. 13 with eqs. 28–29), the pseudo-CoP-ZMP on two
+    /// planes (eqs. 25–35) with Honda's virtual ZMP (eqs. 23–24, weight from the double-support
+    /// interval), or why there is none. Does not update `reference_plane`.
+    #[inline]
+    pub fn net_point_step(
+        &self,
+        step: &ContactStep,
+        input: &SampleInput<'_>,
+        reference_plane: &Plane,
+    ) -> NetPoint {
         let not_applicable = Err(Status::NotApplicable);
-        let (terrain, plane, total, cop, honda) = match (groups, many_planes) {
-            (_, true) => (
+        let net = |terrain, plane, total, cop, honda| NetPoint {
+            terrain,
+            plane,
+            total,
+            cop,
+            honda,
+        };
+        match (step.groups, step.many_planes) {
+            (_, true) => net(
                 Terrain::ManyPlanes,
                 *reference_plane,
                 None,
                 Err(Status::TooManyPlanes),
                 not_applicable,
             ),
-            ([None, _], false) => (
+            ([None, _], false) => net(
                 Terrain::None,
                 *reference_plane,
                 None,
                 // A missing row can hide a loaded contact: say so rather than "flight".
-                Err(if missing {
+                Err(if step.missing {
                     Status::MissingData
                 } else {
                     Status::Flight
@@ -350,7 +525,7 @@ impl Pipeline {
             ([Some(g), None], false) => {
                 let plane = self.planes[g.id];
                 let cop = self.net_cop(&g.wrench, &plane);
-                (
+                net(
                     Terrain::OnePlane,
                     plane,
                     Some(g.wrench),
@@ -360,7 +535,7 @@ impl Pipeline {
             }
             ([Some(a), Some(b)], false) => {
                 // Honda's foot 2 is the one the weight goes to (h: 0 → 1).
-                let (g1, g2) = match double_support {
+                let (g1, g2) = match input.double_support {
                     Some(ds) if a.contacts & (1 << ds.leading) != 0 => (b, a),
                     _ => (a, b),
                 };
@@ -373,9 +548,9 @@ impl Pipeline {
                     plane: self.planes[g2.id],
                 };
                 let total = g1.wrench.plus(&g2.wrench);
-                let honda = match double_support {
+                let honda = match input.double_support {
                     Some(ds) => {
-                        let h = VirtualZmpHonda::weight_from_time(time, ds.t_start, ds.t_end);
+                        let h = VirtualZmpHonda::weight_from_time(input.time, ds.t_start, ds.t_end);
                         virtual_zmp_honda(&c1, &c2, h, self.min_normal_force).map_err(Status::from)
                     }
                     None => Err(Status::NotApplicable),
@@ -393,9 +568,9 @@ impl Pipeline {
                             normal_force: ps.cop.normal_force,
                             violation_angle: violation_angle(&total, &ps.cop.point, &plane.normal),
                         });
-                        (terrain, plane, Some(total), cop, honda)
+                        net(terrain, plane, Some(total), cop, honda)
                     }
-                    Err(e) => (
+                    Err(e) => net(
                         Terrain::Intersecting,
                         *reference_plane,
                         None,
@@ -404,21 +579,39 @@ impl Pipeline {
                     ),
                 }
             }
-        };
-        if terrain != Terrain::None && terrain != Terrain::ManyPlanes {
-            *reference_plane = plane;
         }
-        let zmp = match gravito_inertial {
-            Ok(gi) => zero_moment_point(gi, &plane, self.min_normal_force)
+    }
+
+    /// Step 3 of [`Pipeline::sample`]: eq. (20), the model ZMP on `plane`.
+    #[inline]
+    pub fn zmp_step(
+        &self,
+        gravito_inertial: &Result<Wrench, Status>,
+        plane: &Plane,
+    ) -> Result<Point3, Status> {
+        match gravito_inertial {
+            Ok(gi) => zero_moment_point(gi, plane, self.min_normal_force)
                 .map(|z| z.point)
                 .map_err(Status::from),
             Err(s) => Err(*s),
-        };
-        let agreement = match (&cop, &zmp, total, gravito_inertial) {
+        }
+    }
+
+    /// Step 4 of [`Pipeline::sample`]: CoP–ZMP agreement, eqs. (18) and (22): their distance,
+    /// and the Newton–Euler residuals `R^c + R^gi`, `M^c_C + M^gi_C` with every contact that has
+    /// data (`all`).
+    #[inline]
+    pub fn agreement_step(
+        &self,
+        net: &NetPoint,
+        zmp: &Result<Point3, Status>,
+        all: Option<Wrench>,
+        gravito_inertial: &Result<Wrench, Status>,
+    ) -> Result<Agreement, Status> {
+        match (&net.cop, zmp, net.total, gravito_inertial) {
             (Ok(_), Ok(_), Some(total), Ok(gi)) => {
-                coincidence(&total, gi, &plane, self.min_normal_force)
+                coincidence(&total, gi, &net.plane, self.min_normal_force)
                     .map(|c| {
-                        // Eqs. (18), (22) with every contact: R^c + R^gi, M^c_C + M^gi_C.
                         let all = all.unwrap_or(total);
                         let at = c.cop.point;
                         Agreement {
@@ -432,24 +625,6 @@ impl Pipeline {
             (Err(s), _, _, _) | (_, Err(s), _, _) => Err(*s),
             (_, _, _, Err(s)) => Err(*s),
             _ => Err(Status::NotApplicable),
-        };
-        let margin = match &cop {
-            Ok(c) => self.margin(loaded, soles, &plane, &c.point),
-            Err(s) => Err(*s),
-        };
-        SampleResult {
-            index,
-            time,
-            loaded,
-            phase,
-            terrain,
-            plane,
-            cop,
-            honda,
-            zmp,
-            agreement,
-            margin,
-            zmp_area_margin: Err(Status::NotRequested),
         }
     }
 
@@ -475,7 +650,7 @@ impl Pipeline {
     /// ```
     /// use copzmp::analysis::pipeline::Pipeline;
     /// use copzmp::spatial::Plane;
-    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0).with_zmp_area(vec![Some(0.8)]);
+    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0).unwrap().with_zmp_area(vec![Some(0.8)]);
     /// assert_eq!(p.contacts(), 1);
     /// ```
     pub fn zmp_area(
@@ -526,16 +701,35 @@ impl Pipeline {
     /// ```
     /// use copzmp::analysis::pipeline::Pipeline;
     /// use copzmp::spatial::Plane;
-    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0);
+    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0).unwrap();
     /// assert!(p.zmp_area_friction().is_none());
     /// ```
     pub fn zmp_area_friction(&self) -> Option<&[Option<f64>]> {
         self.zmp_area.as_deref()
     }
 
+    /// The footprint vertices of the contacts in `loaded` that have a sole pose, placed in the
+    /// world by `soles` (`world_from_sole * v`, sole frame z = 0): the points of the support
+    /// polygon.
+    fn footprint_points<'a>(
+        &'a self,
+        loaded: u64,
+        soles: &'a [Option<Pose>],
+    ) -> impl Iterator<Item = Point3> + 'a {
+        (0..self.planes.len())
+            .filter(move |i| loaded & (1 << i) != 0)
+            .filter_map(move |i| soles.get(i).copied().flatten().map(|s| (i, s)))
+            .flat_map(move |(i, sole)| {
+                self.footprints[i]
+                    .iter()
+                    .map(move |v| sole * Point3::new(v[0], v[1], 0.0))
+            })
+    }
+
     /// The signed distance of `point` to the edge of the support polygon (Section III-C): the
     /// convex hull of the loaded contacts' footprints (placed by `soles`) projected on `plane`;
-    /// positive inside, m.
+    /// positive inside, m. [`Status::NoFootprint`] when a loaded contact has no footprint or no
+    /// sole pose.
     fn margin(
         &self,
         loaded: u64,
@@ -551,16 +745,8 @@ impl Pipeline {
             }
         }
         let frame = PlaneFrame::from_plane(plane);
-        let vertices = (0..self.planes.len())
-            .filter(|i| loaded & (1 << i) != 0)
-            .flat_map(|i| {
-                let sole = soles[i].unwrap_or(Pose::identity());
-                self.footprints[i]
-                    .iter()
-                    .map(move |v| sole * Point3::new(v[0], v[1], 0.0))
-            });
-        let polygon =
-            SupportPolygon::from_points(&frame, vertices).map_err(|_| Status::NoFootprint)?;
+        let polygon = SupportPolygon::from_points(&frame, self.footprint_points(loaded, soles))
+            .map_err(|_| Status::NoFootprint)?;
         let m = polygon.margin_of_world_point(point).signed_distance;
         if m.is_finite() {
             Ok(m)
@@ -578,15 +764,7 @@ impl Pipeline {
     ) -> Option<SupportPolygon> {
         let frame = PlaneFrame::from_plane(plane);
         let mut any = false;
-        let vertices = (0..self.planes.len())
-            .filter(|i| loaded & (1 << i) != 0)
-            .filter_map(|i| soles.get(i).copied().flatten().map(|s| (i, s)))
-            .flat_map(|(i, sole)| {
-                self.footprints[i]
-                    .iter()
-                    .map(move |v| sole * Point3::new(v[0], v[1], 0.0))
-            })
-            .inspect(|_| any = true);
+        let vertices = self.footprint_points(loaded, soles).inspect(|_| any = true);
         let polygon = SupportPolygon::from_points(&frame, vertices).ok();
         polygon.filter(|_| any)
     }
@@ -637,16 +815,15 @@ impl Pipeline {
                 next += 1;
             }
             let ds = intervals.get(next).filter(|d| d.first <= s);
-            let mut result = self.sample(
-                s,
-                recording.time[s],
-                &ws.wrenches,
-                &ws.gravito_inertial,
-                &ws.soles,
-                ds,
-                &mut contacts,
-                &mut reference,
-            );
+            let input = SampleInput {
+                index: s,
+                time: recording.time[s],
+                wrenches: &ws.wrenches,
+                gravito_inertial: &ws.gravito_inertial,
+                soles: &ws.soles,
+                double_support: ds,
+            };
+            let mut result = self.sample(&input, &mut contacts, &mut reference);
             if let Some(friction) = &self.zmp_area {
                 result.zmp_area_margin =
                     self.zmp_area_margin(&result, &ws.soles, friction, &ws.gravito_inertial);
@@ -657,26 +834,24 @@ impl Pipeline {
     }
 }
 
-/// A moment smaller than this lever arm times the force (m) is rounding noise: 1 nm, far below any
-/// foot dimension and ~1e7 ulps of metre-scale coordinates. Below it the direction of the moment
-/// means nothing, and the violation angle is reported as 0.
-pub const MOMENT_NOISE_LENGTH: f64 = 1e-9;
-
-/// The angle by which the moment of `w` at `point` leaves `normal` ([`moment_normal_angle`]),
-/// 0 when the moment is rounding noise (see [`MOMENT_NOISE_LENGTH`]).
-///
-/// ```
-/// use copzmp::analysis::pipeline::violation_angle;
-/// use copzmp::spatial::{Point3, Vec3, Wrench};
-/// let w = Wrench::force_at(Vec3::new(0.0, 0.0, 100.0), Point3::new(0.1, 0.0, 0.0));
-/// assert_eq!(violation_angle(&w, &Point3::new(0.1, 0.0, 0.0), &Vec3::z()), 0.0);
-/// assert!((violation_angle(&w, &Point3::origin(), &Vec3::z()) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
-/// ```
-pub fn violation_angle(w: &Wrench, point: &Point3, normal: &Vec3) -> f64 {
-    if w.moment_at(point).norm() <= MOMENT_NOISE_LENGTH * w.force.norm() {
-        0.0
-    } else {
-        moment_normal_angle(w, point, normal)
+impl Pipeline {
+    /// [`Pipeline::run`] into a [`Sink`](super::sinks::Sink) (a CSV writer, the summary, the
+    /// plot series, columns, or several as a tuple).
+    pub fn run_into(
+        &self,
+        recording: &Recording,
+        sink: &mut impl super::sinks::Sink,
+    ) -> std::io::Result<()> {
+        let samples = recording.samples();
+        self.run(recording, |result, contacts, workspace| {
+            sink.sample(&super::sinks::SampleView {
+                result,
+                contacts,
+                workspace,
+                pipeline: self,
+                samples,
+            })
+        })
     }
 }
 

@@ -19,8 +19,9 @@ pub use cop::{
 };
 pub use terrain::{
     decompose_on_virtual_plane, moment_normal_angle, pseudo_cop_zmp, pseudo_cop_zmp_weighted,
-    stairs_cop_zmp, virtual_plane, virtual_zmp_honda, PlaneContact, PseudoCopZmp, TerrainCase,
-    VirtualPlaneDecomposition, VirtualZmpHonda, PARALLEL_PLANES_TOLERANCE_RAD,
+    stairs_cop_zmp, violation_angle, virtual_plane, virtual_zmp_honda, PlaneContact, PseudoCopZmp,
+    TerrainCase, VirtualPlaneDecomposition, VirtualZmpHonda, MOMENT_NOISE_LENGTH,
+    PARALLEL_PLANES_TOLERANCE_RAD,
 };
 pub use zmp::{
     gravito_inertial_wrench, tipping_moment, zero_moment_point, zero_moment_point_horizontal,

@@ -527,3 +527,26 @@ pub fn decompose_on_virtual_plane(
         v,
     }
 }
+
+/// A moment smaller than this lever arm times the force (m) is rounding noise: 1 nm, far below any
+/// foot dimension and ~1e7 ulps of metre-scale coordinates. Below it the direction of the moment
+/// means nothing, and the violation angle is reported as 0.
+pub const MOMENT_NOISE_LENGTH: f64 = 1e-9;
+
+/// The angle by which the moment of `w` at `point` leaves `normal` ([`moment_normal_angle`]),
+/// 0 when the moment is rounding noise (see [`MOMENT_NOISE_LENGTH`]).
+///
+/// ```
+/// use copzmp::balance::violation_angle;
+/// use copzmp::spatial::{Point3, Vec3, Wrench};
+/// let w = Wrench::force_at(Vec3::new(0.0, 0.0, 100.0), Point3::new(0.1, 0.0, 0.0));
+/// assert_eq!(violation_angle(&w, &Point3::new(0.1, 0.0, 0.0), &Vec3::z()), 0.0);
+/// assert!((violation_angle(&w, &Point3::origin(), &Vec3::z()) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+/// ```
+pub fn violation_angle(w: &Wrench, point: &Point3, normal: &Vec3) -> f64 {
+    if w.moment_at(point).norm() <= MOMENT_NOISE_LENGTH * w.force.norm() {
+        0.0
+    } else {
+        moment_normal_angle(w, point, normal)
+    }
+}

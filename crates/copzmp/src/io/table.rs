@@ -275,6 +275,90 @@ impl Table {
         })
     }
 
+    /// A table from columns already in memory (numpy arrays, a simulator's log): `names[i]`
+    /// heads `columns[i]`. Checked like a CSV file: names non-empty and unique, at most
+    /// [`MAX_COLUMNS`], every column as long as the first; a NaN is a missing cell and an
+    /// infinity is rejected, both named by the line the row would have in a CSV file (row + 2).
+    /// `file` names the table in errors.
+    ///
+    /// ```
+    /// use copzmp::io::table::Table;
+    /// let t = Table::from_columns("arrays", vec!["time".into(), "x".into()], vec![vec![0.0, 0.1], vec![1.0, f64::NAN]]).unwrap();
+    /// assert_eq!(t.column("x").unwrap()[0], 1.0);
+    /// assert!(t.require_complete(&["x"]).unwrap_err().to_string().contains("arrays:3"));
+    /// assert!(Table::from_columns("arrays", vec!["x".into(), "x".into()], vec![vec![], vec![]]).is_err());
+    /// ```
+    pub fn from_columns(
+        file: &str,
+        names: Vec<String>,
+        columns: Vec<Vec<f64>>,
+    ) -> Result<Self, TableError> {
+        if names.is_empty() {
+            return Err(TableError::Empty {
+                file: file.to_owned(),
+            });
+        }
+        if names.len() > MAX_COLUMNS {
+            return Err(TableError::TooManyColumns {
+                file: file.to_owned(),
+                count: names.len(),
+                max: MAX_COLUMNS,
+            });
+        }
+        let mut seen = std::collections::HashSet::with_capacity(names.len());
+        for (index, name) in names.iter().enumerate() {
+            let problem = if name.is_empty() {
+                Some("is empty".to_owned())
+            } else if !seen.insert(name.as_str()) {
+                Some(format!("`{name}` appears twice"))
+            } else {
+                None
+            };
+            if let Some(problem) = problem {
+                return Err(TableError::BadHeader {
+                    file: file.to_owned(),
+                    index,
+                    problem,
+                });
+            }
+        }
+        let rows = columns.first().map_or(0, Vec::len);
+        if columns.len() != names.len() || columns.iter().any(|c| c.len() != rows) {
+            let short = columns.iter().map(Vec::len).min().unwrap_or(0);
+            return Err(TableError::RaggedRow {
+                file: file.to_owned(),
+                line: short as u64 + 2,
+                expected: names.len(),
+                found: columns.iter().filter(|c| c.len() > short).count(),
+            });
+        }
+        let mut missing = Vec::new();
+        for row in 0..rows {
+            for (column, values) in columns.iter().enumerate() {
+                let v = values[row];
+                if v.is_nan() {
+                    missing.push(MissingCell {
+                        line: row as u64 + 2,
+                        column,
+                    });
+                } else if v.is_infinite() {
+                    return Err(TableError::NotANumber {
+                        file: file.to_owned(),
+                        line: row as u64 + 2,
+                        column: names[column].clone(),
+                        value: v.to_string(),
+                    });
+                }
+            }
+        }
+        Ok(Self {
+            file: file.to_owned(),
+            names,
+            columns,
+            missing,
+        })
+    }
+
     /// The name of the source file.
     pub fn file(&self) -> &str {
         &self.file
@@ -399,6 +483,55 @@ mod tests {
 
     fn read(text: &str) -> Result<Table, TableError> {
         Table::from_reader("x.csv", text.as_bytes())
+    }
+
+    /// A table from columns is the table of the same values written as CSV: names, values,
+    /// missing cells and their lines; and the CSV reader's checks hold.
+    #[test]
+    fn from_columns_is_the_csv_table_of_the_same_values() {
+        let csv = read("time,a,b\n0,1.5,\n0.1,-2,3\n0.2,,4\n").unwrap();
+        let cols = Table::from_columns(
+            "x.csv",
+            vec!["time".into(), "a".into(), "b".into()],
+            vec![
+                vec![0.0, 0.1, 0.2],
+                vec![1.5, -2.0, f64::NAN],
+                vec![f64::NAN, 3.0, 4.0],
+            ],
+        )
+        .unwrap();
+        assert_eq!(cols.names(), csv.names());
+        for name in ["time", "a", "b"] {
+            let (x, y) = (cols.column(name).unwrap(), csv.column(name).unwrap());
+            assert!(x
+                .iter()
+                .zip(y)
+                .all(|(p, q)| p == q || (p.is_nan() && q.is_nan())));
+        }
+        assert_eq!(
+            cols.require_complete(&[]).unwrap_err().to_string(),
+            csv.require_complete(&[]).unwrap_err().to_string()
+        );
+        let t = |names: Vec<&str>, columns: Vec<Vec<f64>>| {
+            Table::from_columns("m", names.into_iter().map(String::from).collect(), columns)
+        };
+        assert!(matches!(t(vec![], vec![]), Err(TableError::Empty { .. })));
+        assert!(matches!(
+            t(vec!["a", "a"], vec![vec![], vec![]]),
+            Err(TableError::BadHeader { .. })
+        ));
+        assert!(matches!(
+            t(vec!["a", ""], vec![vec![], vec![]]),
+            Err(TableError::BadHeader { .. })
+        ));
+        assert!(matches!(
+            t(vec!["a", "b"], vec![vec![1.0], vec![]]),
+            Err(TableError::RaggedRow { line: 2, .. })
+        ));
+        assert!(matches!(
+            t(vec!["a"], vec![vec![0.0, f64::INFINITY]]),
+            Err(TableError::NotANumber { line: 3, .. })
+        ));
     }
 
     #[test]
