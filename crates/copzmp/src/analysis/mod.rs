@@ -127,7 +127,7 @@ impl From<Undefined> for Status {
 
 /// Every status code the library writes, in one list: index `k` of a status array (Python)
 /// means `STATUS_CODES[k]`. `ok` (0) is a defined value; then the codes of
-/// [`Undefined`](crate::balance::Undefined), [`Status`], `balance::CombineError`,
+/// [`Undefined`], [`Status`], `balance::CombineError`,
 /// `support::ZmpAreaError`, and `no_axis` for a wrench without the requested axis. The last,
 /// `unknown`, stands for a code added to the library after a caller's copy of this table.
 pub const STATUS_CODES: [&str; 25] = [

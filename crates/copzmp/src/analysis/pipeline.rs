@@ -76,7 +76,7 @@ pub struct NetCop {
     /// Total normal force on the (virtual) plane, N.
     pub normal_force: f64,
     /// Angle between the total contact moment at the point and the plane normal, rad
-    /// ([`moment_normal_angle`]): zero for a true CoP (eq. 7), up to rounding.
+    /// ([`moment_normal_angle`](crate::balance::moment_normal_angle)): zero for a true CoP (eq. 7), up to rounding.
     pub violation_angle: f64,
 }
 

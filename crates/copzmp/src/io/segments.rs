@@ -311,7 +311,7 @@ pub fn read_segment_motion(
 /// Absent derivatives are computed with `scheme`: the velocity from the position; the
 /// acceleration from the given velocity if there is one, else from the position; `ω` and
 /// `ω̇` likewise from the given `ω` or from the quaternions
-/// ([`angular_velocity_from_components`](crate::algorithms::differentiate::angular_velocity_from_components), world axes). Pose columns of a segment the model
+/// ([`angular_velocity_from_components`], world axes). Pose columns of a segment the model
 /// lacks are an error (its mass would silently be left out); other columns are ignored.
 /// Missing cells are errors naming the line and column.
 ///
