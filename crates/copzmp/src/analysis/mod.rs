@@ -130,7 +130,7 @@ impl From<Undefined> for Status {
 /// [`Undefined`], [`Status`], `balance::CombineError`,
 /// `support::ZmpAreaError`, and `no_axis` for a wrench without the requested axis. The last,
 /// `unknown`, stands for a code added to the library after a caller's copy of this table.
-pub const STATUS_CODES: [&str; 25] = [
+pub const STATUS_CODES: [&str; 28] = [
     "ok",
     "no_contact",
     "non_finite",
@@ -155,6 +155,9 @@ pub const STATUS_CODES: [&str; 25] = [
     "lp_budget",
     "contact",
     "bad_tolerance",
+    "no_friction",
+    "not_requested",
+    "area_failed",
     "unknown",
 ];
 
