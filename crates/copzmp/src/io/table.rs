@@ -275,15 +275,20 @@ impl Table {
         })
     }
 
-    /// A table from named columns of equal length (readers of binary formats build one, e.g.
-    /// [`crate::io::mcap`]); NaN cells are listed as missing (their "line" is the row + 2, as
-    /// if written as CSV). `file` names the source in error messages.
+    /// A table from columns already in memory (numpy arrays, a simulator's log, a binary reader
+    /// such as [`crate::io::mcap`]): `names[i]` heads `columns[i]`. Checked like a CSV file:
+    /// names non-empty and unique, at most [`MAX_COLUMNS`], every column as long as the first; a
+    /// NaN is a missing cell and an infinity is rejected, both named by the line the row would
+    /// have in a CSV file (row + 2). `file` names the table in errors.
     ///
     /// ```
     /// use copzmp::io::table::Table;
-    /// let t = Table::from_columns("bag", vec!["time".into(), "a".into()], vec![vec![0.0, 1.0], vec![2.0, f64::NAN]]).unwrap();
+    /// let t = Table::from_columns("arrays", vec!["time".into(), "x".into()], vec![vec![0.0, 0.1], vec![1.0, f64::NAN]]).unwrap();
     /// assert_eq!((t.rows(), t.missing().len()), (2, 1));
-    /// assert!(Table::from_columns("bag", vec!["a".into()], vec![]).is_err());
+    /// assert_eq!(t.column("x").unwrap()[0], 1.0);
+    /// assert!(t.require_complete(&["x"]).unwrap_err().to_string().contains("arrays:3"));
+    /// assert!(Table::from_columns("arrays", vec!["x".into(), "x".into()], vec![vec![], vec![]]).is_err());
+    /// assert!(Table::from_columns("arrays", vec!["a".into()], vec![]).is_err());
     /// ```
     pub fn from_columns(
         file: &str,
@@ -295,6 +300,18 @@ impl Table {
             index,
             problem,
         };
+        if names.is_empty() {
+            return Err(TableError::Empty {
+                file: file.to_owned(),
+            });
+        }
+        if names.len() > MAX_COLUMNS {
+            return Err(TableError::TooManyColumns {
+                file: file.to_owned(),
+                count: names.len(),
+                max: MAX_COLUMNS,
+            });
+        }
         if names.len() != columns.len() {
             return Err(bad(
                 names.len().min(columns.len()),
@@ -302,7 +319,6 @@ impl Table {
             ));
         }
         let rows = columns.first().map_or(0, Vec::len);
-        let mut missing = Vec::new();
         let mut seen = std::collections::HashSet::with_capacity(names.len());
         for (index, (name, column)) in names.iter().zip(&columns).enumerate() {
             if name.is_empty() {
@@ -321,12 +337,21 @@ impl Table {
                 ));
             }
         }
+        let mut missing = Vec::new();
         for row in 0..rows {
-            for (index, column) in columns.iter().enumerate() {
-                if column[row].is_nan() {
+            for (column, values) in columns.iter().enumerate() {
+                let v = values[row];
+                if v.is_nan() {
                     missing.push(MissingCell {
                         line: row as u64 + 2,
-                        column: index,
+                        column,
+                    });
+                } else if v.is_infinite() {
+                    return Err(TableError::NotANumber {
+                        file: file.to_owned(),
+                        line: row as u64 + 2,
+                        column: names[column].clone(),
+                        value: v.to_string(),
                     });
                 }
             }
@@ -464,6 +489,55 @@ mod tests {
 
     fn read(text: &str) -> Result<Table, TableError> {
         Table::from_reader("x.csv", text.as_bytes())
+    }
+
+    /// A table from columns is the table of the same values written as CSV: names, values,
+    /// missing cells and their lines; and the CSV reader's checks hold.
+    #[test]
+    fn from_columns_is_the_csv_table_of_the_same_values() {
+        let csv = read("time,a,b\n0,1.5,\n0.1,-2,3\n0.2,,4\n").unwrap();
+        let cols = Table::from_columns(
+            "x.csv",
+            vec!["time".into(), "a".into(), "b".into()],
+            vec![
+                vec![0.0, 0.1, 0.2],
+                vec![1.5, -2.0, f64::NAN],
+                vec![f64::NAN, 3.0, 4.0],
+            ],
+        )
+        .unwrap();
+        assert_eq!(cols.names(), csv.names());
+        for name in ["time", "a", "b"] {
+            let (x, y) = (cols.column(name).unwrap(), csv.column(name).unwrap());
+            assert!(x
+                .iter()
+                .zip(y)
+                .all(|(p, q)| p == q || (p.is_nan() && q.is_nan())));
+        }
+        assert_eq!(
+            cols.require_complete(&[]).unwrap_err().to_string(),
+            csv.require_complete(&[]).unwrap_err().to_string()
+        );
+        let t = |names: Vec<&str>, columns: Vec<Vec<f64>>| {
+            Table::from_columns("m", names.into_iter().map(String::from).collect(), columns)
+        };
+        assert!(matches!(t(vec![], vec![]), Err(TableError::Empty { .. })));
+        assert!(matches!(
+            t(vec!["a", "a"], vec![vec![], vec![]]),
+            Err(TableError::BadHeader { .. })
+        ));
+        assert!(matches!(
+            t(vec!["a", ""], vec![vec![], vec![]]),
+            Err(TableError::BadHeader { .. })
+        ));
+        assert!(matches!(
+            t(vec!["a", "b"], vec![vec![1.0], vec![]]),
+            Err(TableError::RaggedRow { line: 2, .. })
+        ));
+        assert!(matches!(
+            t(vec!["a"], vec![vec![0.0, f64::INFINITY]]),
+            Err(TableError::NotANumber { line: 3, .. })
+        ));
     }
 
     #[test]
