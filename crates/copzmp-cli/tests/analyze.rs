@@ -754,7 +754,7 @@ fn no_argument_runs_the_bundled_example() {
     let residual = std::fs::read_to_string(out.join("residual.svg")).unwrap();
     assert!(residual.contains("ZMP margin to the ZMP support area"));
     let top = std::fs::read_to_string(out.join("top_view.svg")).unwrap();
-    assert!(top.contains("ZMP support areas"));
+    assert!(top.contains("ZMP support area at t = "));
 
     // The opt-out.
     let off = dir.join("off");

@@ -13,6 +13,7 @@ use super::plots::{write_plots, PlotData};
 use super::report::write_report;
 use super::source::{AnalysisError, Recording};
 use super::summary::{Summary, SummaryBuilder};
+use super::timeline::Timeline;
 use crate::io::atomic::write_atomically;
 use crate::io::trial::Trial;
 
@@ -157,6 +158,9 @@ pub fn analyze_recording(
         &names,
     );
     let mut plot = PlotData::new(n, &names);
+    let footprints: Vec<Vec<[f64; 2]>> =
+        trial.contacts.iter().map(|c| c.footprint.clone()).collect();
+    let mut timeline = Timeline::new(n, &names, &footprints);
     let csv_path = out_dir.join("timeseries.csv");
     let step = (n / 100).max(1 << 12);
     write_atomically(&csv_path, |w| {
@@ -167,7 +171,11 @@ pub fn analyze_recording(
             summary.add(s, contacts);
             if options.plots {
                 plot.add(s, contacts);
+                plot.add_footprints(s, &ws.soles, &footprints);
                 plot.add_support(s, || {
+                    pipeline.support_polygon(s.loaded, &ws.soles, &s.plane)
+                });
+                timeline.add(s, contacts, &ws.soles, None, || {
                     pipeline.support_polygon(s.loaded, &ws.soles, &s.plane)
                 });
                 if let Some(friction) = pipeline.zmp_area_friction() {
@@ -177,6 +185,13 @@ pub fn analyze_recording(
                             .ok()
                             .map(|m| m.area.polygon)
                     });
+                    if timeline.wants_zmp_area(s) {
+                        if let Ok(m) =
+                            pipeline.zmp_area(s, &ws.soles, friction, &ws.gravito_inertial)
+                        {
+                            timeline.add_zmp_area(&m.area.polygon);
+                        }
+                    }
                 }
             }
             if s.index % step == 0 {
@@ -200,7 +215,7 @@ pub fn analyze_recording(
             source: std::io::Error::other(e.to_string()),
         })?;
         files.extend(plots);
-        write_report(out_dir, &summary).map_err(io(&out_dir.join("report.html")))?;
+        write_report(out_dir, &summary, &timeline).map_err(io(&out_dir.join("report.html")))?;
         files.push(out_dir.join("report.html"));
     }
     Ok(TrialOutcome {

@@ -18,9 +18,11 @@ pub mod output;
 pub mod phase;
 pub mod pipeline;
 pub mod plots;
+pub mod readable;
 pub mod report;
 pub mod source;
 pub mod summary;
+pub mod timeline;
 
 pub use batch::{analyze_trial, AnalysisOptions, TrialOutcome};
 pub use phase::Phase;

@@ -12,7 +12,9 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::pipeline::{ContactResult, SampleResult};
+use super::timeline::{COLORS, FOOT_COLORS};
 use super::Phase;
+use crate::spatial::Pose;
 
 /// Most points drawn per series: longer trials are decimated (every k-th sample). 4000 points is
 /// more than the horizontal pixels of the figures, so nothing visible is lost.
@@ -75,14 +77,23 @@ pub struct PlotData {
     /// ZMP support areas (sample time, s; world vertices, closed) at up to [`ZMP_AREA_INSTANTS`]
     /// instants spread over the trial.
     pub zmp_areas: Vec<(f64, Vec<[f64; 3]>)>,
+    /// Footprints (contact index; world vertices, closed) of the loaded contacts, each time the
+    /// loaded set changes and the foot has moved since its last drawn footprint.
+    pub footprints: Vec<(usize, Vec<[f64; 3]>)>,
     last_loaded: Option<u64>,
+    last_feet: Option<u64>,
 }
 
 /// Most support polygons drawn in the top view (one per change of the loaded set).
 pub const MAX_POLYGONS: usize = 500;
+/// Most footprints drawn in the top view.
+pub const MAX_FOOTPRINTS: usize = 200;
+/// A foot that moved less than this since its last drawn footprint is not drawn again, m.
+const FOOTPRINT_MOVED: f64 = 0.005;
 /// ZMP support areas drawn in the top view: at the first sample with an area at or after each
-/// of the times `k/(N+1)` of the trial, `k = 1..=N`.
-pub const ZMP_AREA_INSTANTS: usize = 4;
+/// of the times `k/(N+1)` of the trial, `k = 1..=N` (one: at mid-trial; the interactive report
+/// shows the area at every instant).
+pub const ZMP_AREA_INSTANTS: usize = 1;
 
 fn closed_world(p: &crate::support::SupportPolygon) -> Vec<[f64; 3]> {
     let mut v: Vec<[f64; 3]> = (0..p.len())
@@ -115,7 +126,9 @@ impl PlotData {
             polygons: Vec::new(),
             zmp_area_margin: Vec::with_capacity(cap),
             zmp_areas: Vec::new(),
+            footprints: Vec::new(),
             last_loaded: None,
+            last_feet: None,
         }
     }
 
@@ -132,6 +145,48 @@ impl PlotData {
         self.last_loaded = Some(s.loaded);
         if let Some(p) = polygon() {
             self.polygons.push(closed_world(&p));
+        }
+    }
+
+    /// Adds the footprints (sole frame, m, placed by `soles`) of the contacts loaded in sample
+    /// `s` when the loaded set changed since the previous sample, skipping a foot that has not
+    /// moved since its last drawn footprint.
+    pub fn add_footprints(
+        &mut self,
+        s: &SampleResult,
+        soles: &[Option<Pose>],
+        footprints: &[Vec<[f64; 2]>],
+    ) {
+        if self.last_feet == Some(s.loaded) || self.footprints.len() >= MAX_FOOTPRINTS {
+            return;
+        }
+        self.last_feet = Some(s.loaded);
+        for (i, foot) in footprints.iter().enumerate() {
+            if s.loaded & (1 << i) == 0 || foot.is_empty() {
+                continue;
+            }
+            let Some(sole) = soles.get(i).copied().flatten() else {
+                continue;
+            };
+            let mut v: Vec<[f64; 3]> = foot
+                .iter()
+                .map(|q| sole * nalgebra::Point3::new(q[0], q[1], 0.0))
+                .map(|p| [p.x, p.y, p.z])
+                .collect();
+            v.push(v[0]);
+            let moved = self
+                .footprints
+                .iter()
+                .rev()
+                .find(|(c, _)| *c == i)
+                .is_none_or(|(_, old)| {
+                    old.iter()
+                        .zip(&v)
+                        .any(|(a, b)| (a[0] - b[0]).hypot(a[1] - b[1]) > FOOTPRINT_MOVED)
+                });
+            if moved {
+                self.footprints.push((i, v));
+            }
         }
     }
 
@@ -261,17 +316,109 @@ fn padded((a, b): (f64, f64), min_span: f64) -> (f64, f64) {
     (mid - 0.55 * span, mid + 0.55 * span)
 }
 
-const COP: RGBColor = RGBColor(31, 119, 180);
-const ZMP: RGBColor = RGBColor(214, 39, 40);
-const HONDA: RGBColor = RGBColor(44, 160, 44);
-const CONTACT: RGBColor = RGBColor(150, 150, 150);
-const POLYGON: RGBColor = RGBColor(120, 120, 120);
+/// A colour of [`COLORS`] / [`FOOT_COLORS`] (one per quantity across the report and figures).
+fn hex(code: &str) -> RGBColor {
+    let n = u32::from_str_radix(code.trim_start_matches('#'), 16).unwrap_or(0);
+    RGBColor((n >> 16) as u8, (n >> 8) as u8, n as u8)
+}
+
+fn color(key: &str) -> RGBColor {
+    COLORS
+        .iter()
+        .find(|(k, _)| *k == key)
+        .map_or(BLACK, |(_, c)| hex(c))
+}
+
+fn foot_color(i: usize) -> RGBColor {
+    hex(FOOT_COLORS[i % FOOT_COLORS.len()])
+}
+
 const DOUBLE: RGBColor = RGBColor(255, 200, 120);
 const FLIGHT: RGBColor = RGBColor(190, 190, 255);
-const ZMP_AREA: RGBColor = RGBColor(148, 103, 189);
+
+/// An axis tick label: at most three decimals, no trailing zeros, never "-0".
+fn tick(v: &f64) -> String {
+    let s = super::readable::fixed(*v, 3);
+    if s.contains('.') {
+        let t = s.trim_end_matches('0').trim_end_matches('.');
+        if t == "-0" {
+            "0".into()
+        } else {
+            t.to_owned()
+        }
+    } else {
+        s
+    }
+}
+
+/// How a legend entry is drawn.
+#[derive(Clone, Copy)]
+enum Key {
+    /// A line of this colour and width.
+    Line(RGBColor, u32),
+    /// A filled box (with its outline colour).
+    Fill(RGBAColor, RGBColor),
+    /// A dot.
+    Dot(RGBColor),
+}
+
+/// Draws a legend into its own area (outside the data): entries in rows, wrapping.
+fn legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    items: &[(String, Key)],
+    size: u32,
+    vertical: bool,
+) -> DrawResult {
+    let (w, _) = area.dim_in_pixel();
+    let (mut x, mut y) = (8i32, 6i32);
+    let row = size as i32 + 8;
+    let font = (FAMILY, size).into_font().color(&BLACK);
+    for (label, key) in items {
+        let text_w = (label.chars().count() as f64 * size as f64 * 0.55) as i32;
+        let entry_w = 28 + text_w + 18;
+        if !vertical && x > 8 && x + entry_w > w as i32 {
+            x = 8;
+            y += row;
+        }
+        let cy = y + size as i32 / 2;
+        match key {
+            Key::Line(c, width) => area
+                .draw(&PathElement::new(
+                    vec![(x, cy), (x + 22, cy)],
+                    c.stroke_width(*width),
+                ))
+                .map_err(err)?,
+            Key::Fill(fill, stroke) => {
+                area.draw(&Rectangle::new(
+                    [(x, cy - 6), (x + 22, cy + 6)],
+                    fill.filled(),
+                ))
+                .map_err(err)?;
+                area.draw(&Rectangle::new(
+                    [(x, cy - 6), (x + 22, cy + 6)],
+                    stroke.stroke_width(1),
+                ))
+                .map_err(err)?
+            }
+            Key::Dot(c) => area
+                .draw(&Circle::new((x + 11, cy), 3, c.filled()))
+                .map_err(err)?,
+        }
+        area.draw(&Text::new(label.clone(), (x + 28, y), font.clone()))
+            .map_err(err)?;
+        if vertical {
+            y += row;
+        } else {
+            x += entry_w;
+        }
+    }
+    Ok(())
+}
 
 fn top_view<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> DrawResult {
     root.fill(&WHITE).map_err(err)?;
+    let (w, _) = root.dim_in_pixel();
+    let (plot_area, legend_area) = root.split_horizontally(w.saturating_sub(250));
     let all = d
         .cop
         .iter()
@@ -280,10 +427,11 @@ fn top_view<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> 
         .chain(d.contact_cops.iter().flatten())
         .flatten()
         .chain(d.polygons.iter().flatten())
+        .chain(d.footprints.iter().flat_map(|f| &f.1))
         .chain(d.zmp_areas.iter().flat_map(|a| &a.1));
     let xr = range(all.clone().map(|p| p[0])).unwrap_or((-0.5, 0.5));
     let yr = range(all.map(|p| p[1])).unwrap_or((-0.5, 0.5));
-    // One scale on both axes (the figure is square).
+    // One scale on both axes (the plot is square).
     let span = (xr.1 - xr.0).max(yr.1 - yr.0).max(0.05);
     let (x0, x1) = padded(
         ((xr.0 + xr.1 - span) / 2.0, (xr.0 + xr.1 + span) / 2.0),
@@ -293,112 +441,117 @@ fn top_view<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> 
         ((yr.0 + yr.1 - span) / 2.0, (yr.0 + yr.1 + span) / 2.0),
         span,
     );
+    let cop_label = if d.pseudo {
+        "CoP / pseudo-CoP-ZMP"
+    } else {
+        "CoP"
+    };
     let title = if d.pseudo {
         "Top view: CoP / pseudo-CoP-ZMP, ZMP, Honda virtual ZMP"
     } else {
         "Top view: CoP and ZMP"
     };
-    let mut chart = ChartBuilder::on(root)
-        .caption(title, (FAMILY, 20))
-        .margin(15)
+    let mut chart = ChartBuilder::on(&plot_area)
+        .caption(title, (FAMILY, 18))
+        .margin(12)
         .x_label_area_size(45)
-        .y_label_area_size(65)
+        .y_label_area_size(60)
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(err)?;
     chart
         .configure_mesh()
         .x_desc("x (m, world)")
         .y_desc("y (m, world)")
-        .label_style((FAMILY, 14))
+        .label_style((FAMILY, 13))
+        .light_line_style(WHITE)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .draw()
         .map_err(err)?;
     let xy = |p: [f64; 3]| (p[0], p[1]);
-    for (k, poly) in d.polygons.iter().enumerate() {
-        let s = chart
-            .draw_series(std::iter::once(PathElement::new(
-                poly.iter().map(|p| xy(*p)).collect::<Vec<_>>(),
-                POLYGON.stroke_width(1),
+    let mut items: Vec<(String, Key)> = Vec::new();
+    let mut seen_feet = vec![false; d.contact_names.len()];
+    for (i, foot) in &d.footprints {
+        let c = foot_color(*i);
+        let pts: Vec<(f64, f64)> = foot.iter().map(|p| xy(*p)).collect();
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                pts.clone(),
+                c.mix(0.35).filled(),
             )))
             .map_err(err)?;
-        if k == 0 {
-            s.label("support polygons")
-                .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], POLYGON));
+        chart
+            .draw_series(std::iter::once(PathElement::new(pts, c.stroke_width(1))))
+            .map_err(err)?;
+        if let Some(seen) = seen_feet.get_mut(*i) {
+            if !*seen {
+                *seen = true;
+                items.push((
+                    format!("{} footprint (loaded)", d.contact_names[*i]),
+                    Key::Fill(c.mix(0.35), c),
+                ));
+            }
         }
     }
-    for (k, (_, poly)) in d.zmp_areas.iter().enumerate() {
-        let s = chart
+    let support = color("support");
+    for poly in &d.polygons {
+        chart
             .draw_series(std::iter::once(PathElement::new(
                 poly.iter().map(|p| xy(*p)).collect::<Vec<_>>(),
-                ZMP_AREA.stroke_width(2),
+                support.mix(0.6).stroke_width(1),
             )))
             .map_err(err)?;
-        if k == 0 {
-            s.label("ZMP support areas (at the times shown)")
-                .legend(|(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], ZMP_AREA.stroke_width(2))
-                });
-        }
     }
-    chart
-        .draw_series(d.zmp_areas.iter().filter_map(|(time, poly)| {
-            poly.first().map(|p| {
-                Text::new(
-                    format!("{time:.2} s"),
-                    xy(*p),
-                    (FAMILY, 12).into_font().color(&ZMP_AREA),
-                )
-            })
-        }))
-        .map_err(err)?;
-    for (k, series) in d.contact_cops.iter().enumerate() {
+    if !d.polygons.is_empty() {
+        items.push(("support polygons".into(), Key::Line(support, 1)));
+    }
+    let area_color = color("zmp_area");
+    for (time, poly) in &d.zmp_areas {
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                poly.iter().map(|p| xy(*p)).collect::<Vec<_>>(),
+                area_color.stroke_width(2),
+            )))
+            .map_err(err)?;
+        items.push((
+            format!("ZMP support area at t = {time:.2} s"),
+            Key::Line(area_color, 2),
+        ));
+    }
+    let contact = color("contact_cop");
+    for series in &d.contact_cops {
         let pts: Vec<(f64, f64)> = series.iter().flatten().map(|p| xy(*p)).collect();
-        let s = chart
-            .draw_series(pts.iter().map(|p| Circle::new(*p, 3, CONTACT.filled())))
+        chart
+            .draw_series(pts.iter().map(|p| Pixel::new(*p, contact)))
             .map_err(err)?;
-        if k == 0 {
-            s.label("contact CoPs")
-                .legend(|(x, y)| Circle::new((x + 10, y), 3, CONTACT.filled()));
-        }
     }
-    // The CoP is drawn wider than the ZMP so that both show where they coincide.
-    let mut line = |values: &[P3], color: RGBColor, width: u32, label: &str| -> DrawResult {
-        let mut first = true;
+    if d.contact_cops.iter().flatten().any(Option::is_some) {
+        items.push(("each contact's CoP".into(), Key::Dot(contact)));
+    }
+    // Thin paths; the ZMP drawn over the CoP so that both show where they coincide.
+    let mut line = |values: &[P3], color: RGBColor, width: u32| -> Result<bool, String> {
+        let mut any = false;
         for run in runs(&d.time, values) {
-            let s = chart
+            chart
                 .draw_series(LineSeries::new(
                     run.into_iter().map(|(_, p)| xy(p)),
                     color.stroke_width(width),
                 ))
                 .map_err(err)?;
-            if first {
-                s.label(label).legend(move |(x, y)| {
-                    PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(width))
-                });
-                first = false;
-            }
+            any = true;
         }
-        Ok(())
+        Ok(any)
     };
-    line(
-        &d.cop,
-        COP,
-        5,
-        if d.pseudo {
-            "CoP / pseudo-CoP-ZMP"
-        } else {
-            "CoP"
-        },
-    )?;
-    line(&d.zmp, ZMP, 2, "ZMP (model)")?;
-    line(&d.honda, HONDA, 2, "Honda virtual ZMP")?;
-    chart
-        .configure_series_labels()
-        .label_font((FAMILY, 14))
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
-        .draw()
-        .map_err(err)?;
+    if line(&d.cop, color("cop"), 2)? {
+        items.push((cop_label.into(), Key::Line(color("cop"), 2)));
+    }
+    if line(&d.zmp, color("zmp"), 1)? {
+        items.push(("ZMP (model)".into(), Key::Line(color("zmp"), 1)));
+    }
+    if line(&d.honda, color("honda"), 1)? {
+        items.push(("Honda virtual ZMP".into(), Key::Line(color("honda"), 1)));
+    }
+    legend(&legend_area.margin(60, 0, 0, 0), &items, 13, true)?;
     root.present().map_err(err)
 }
 
@@ -434,7 +587,22 @@ fn time_range(d: &PlotData) -> (f64, f64) {
 fn components<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> DrawResult {
     root.fill(&WHITE).map_err(err)?;
     let (t0, t1) = time_range(d);
-    let panels = root.split_evenly((2, 1));
+    let (legend_area, plots) = root.split_vertically(34);
+    let panels = plots.split_evenly((2, 1));
+    let lines: [(&Vec<P3>, RGBColor, u32, &str); 3] = [
+        (
+            &d.cop,
+            color("cop"),
+            2,
+            if d.pseudo {
+                "CoP / pseudo-CoP-ZMP"
+            } else {
+                "CoP"
+            },
+        ),
+        (&d.zmp, color("zmp"), 1, "ZMP (model)"),
+        (&d.honda, color("honda"), 1, "Honda virtual ZMP"),
+    ];
     for (axis, area) in panels.iter().enumerate() {
         let name = ["x", "y"][axis];
         let values = d
@@ -443,13 +611,10 @@ fn components<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -
             .chain(&d.zmp)
             .chain(&d.honda)
             .flatten()
-            .map(|p| p[axis]);
-        let (y0, y1) = padded(range(values).unwrap_or((-0.5, 0.5)), 0.02);
+            .map(|p| 1000.0 * p[axis]);
+        let (y0, y1) = padded(range(values).unwrap_or((-500.0, 500.0)), 20.0);
         let mut chart = ChartBuilder::on(area)
-            .caption(
-                format!("{name} against time (shaded: double support orange, flight blue)"),
-                (FAMILY, 16),
-            )
+            .caption(format!("{name} against time"), (FAMILY, 15))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(65)
@@ -458,68 +623,84 @@ fn components<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -
         chart
             .configure_mesh()
             .x_desc("time (s)")
-            .y_desc(format!("{name} (m)"))
+            .y_desc(format!("{name} (mm, world)"))
             .label_style((FAMILY, 13))
+            .light_line_style(WHITE)
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .draw()
             .map_err(err)?;
         shade(&mut chart, &d.spans, y0, y1)?;
-        for (values, color, width, label) in [
-            (&d.cop, COP, 5, "CoP / pseudo-CoP-ZMP"),
-            (&d.zmp, ZMP, 2, "ZMP (model)"),
-            (&d.honda, HONDA, 2, "Honda virtual ZMP"),
-        ] {
-            let mut first = true;
+        for (values, color, width, _) in lines {
             for run in runs(&d.time, values) {
-                let s = chart
+                chart
                     .draw_series(LineSeries::new(
-                        run.into_iter().map(|(t, p)| (t, p[axis])),
+                        run.into_iter().map(|(t, p)| (t, 1000.0 * p[axis])),
                         color.stroke_width(width),
                     ))
                     .map_err(err)?;
-                if first {
-                    s.label(label).legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(width))
-                    });
-                    first = false;
-                }
             }
         }
-        chart
-            .configure_series_labels()
-            .label_font((FAMILY, 13))
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .draw()
-            .map_err(err)?;
     }
+    let mut items: Vec<(String, Key)> = lines
+        .iter()
+        .filter(|l| l.0.iter().any(Option::is_some))
+        .map(|l| (l.3.to_owned(), Key::Line(l.1, l.2)))
+        .collect();
+    items.extend(phase_keys(d));
+    legend(&legend_area, &items, 13, false)?;
     root.present().map_err(err)
+}
+
+/// Legend entries of the shaded phases present in the trial.
+fn phase_keys(d: &PlotData) -> Vec<(String, Key)> {
+    let mut items = Vec::new();
+    if d.spans.iter().any(|s| s.2 == Phase::Double) {
+        items.push(("double support".into(), Key::Fill(DOUBLE.mix(0.5), DOUBLE)));
+    }
+    if d.spans.iter().any(|s| s.2 == Phase::Flight) {
+        items.push(("flight".into(), Key::Fill(FLIGHT.mix(0.5), FLIGHT)));
+    }
+    items
 }
 
 fn residual<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> DrawResult {
     root.fill(&WHITE).map_err(err)?;
     let (t0, t1) = time_range(d);
-    let mut series: Vec<(&[Option<f64>], &str, &str)> = vec![
-        (&d.distance, "CoP-ZMP distance |CD|", "distance (m)"),
+    let (legend_area, plots) = root.split_vertically(34);
+    // (values, title, axis label, scale to the axis unit, colour)
+    let mut series: Vec<(&[Option<f64>], &str, &str, f64, RGBColor)> = vec![
+        (
+            &d.distance,
+            "CoP-ZMP distance |CD|",
+            "distance (mm)",
+            1000.0,
+            color("distance"),
+        ),
         (
             &d.force_residual,
             "Newton-Euler force residual |R^c + R^gi|",
             "force (N)",
+            1.0,
+            color("force_residual"),
         ),
     ];
     if d.zmp_area_margin.iter().any(Option::is_some) {
         series.push((
             &d.zmp_area_margin,
             "ZMP margin to the ZMP support area (> 0 inside)",
-            "margin (m)",
+            "margin (mm)",
+            1000.0,
+            color("zmp_area"),
         ));
     }
-    let panels = root.split_evenly((series.len(), 1));
-    for (area, (values, title, unit)) in panels.iter().zip(series) {
-        let (lo, hi) = range(values.iter().flatten().copied()).unwrap_or((0.0, 1.0));
+    let panels = plots.split_evenly((series.len(), 1));
+    for (area, (values, title, unit, scale, color)) in panels.iter().zip(series) {
+        let (lo, hi) = range(values.iter().flatten().map(|v| scale * v)).unwrap_or((0.0, 1.0));
         let y0 = if lo < 0.0 { lo * 1.1 } else { 0.0 };
         let y1 = if hi > 0.0 { hi * 1.1 } else { 1.0 };
         let mut chart = ChartBuilder::on(area)
-            .caption(title, (FAMILY, 16))
+            .caption(title, (FAMILY, 15))
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(75)
@@ -530,6 +711,9 @@ fn residual<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> 
             .x_desc("time (s)")
             .y_desc(unit)
             .label_style((FAMILY, 13))
+            .light_line_style(WHITE)
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .draw()
             .map_err(err)?;
         shade(&mut chart, &d.spans, y0, y1)?;
@@ -543,14 +727,18 @@ fn residual<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> 
         }
         for run in runs(&d.time, values) {
             chart
-                .draw_series(LineSeries::new(run, COP.stroke_width(2)))
+                .draw_series(LineSeries::new(
+                    run.into_iter().map(|(t, v)| (t, scale * v)),
+                    color.stroke_width(1),
+                ))
                 .map_err(err)?;
         }
     }
+    legend(&legend_area, &phase_keys(d), 13, false)?;
     root.present().map_err(err)
 }
 
-const SIZES: [(u32, u32); 3] = [(800, 800), (1000, 700), (1000, 800)];
+const SIZES: [(u32, u32); 3] = [(1000, 760), (1000, 720), (1000, 820)];
 
 fn draw_one<DB: DrawingBackend>(
     stem: &str,

@@ -7,6 +7,7 @@ use std::fmt::Write as _;
 use serde::Serialize;
 
 use super::pipeline::{ContactResult, SampleResult};
+use super::readable::{degrees, mm, newton_metres, newtons, seconds};
 use super::{Phase, Status};
 
 /// Time spent in one phase.
@@ -106,7 +107,26 @@ pub struct Summary {
     pub undefined: BTreeMap<String, BTreeMap<String, usize>>,
     /// Per-contact figures.
     pub contacts: Vec<ContactSummary>,
+    /// The unit of each number above, by field name (`time`: every `time`, `start_time` and
+    /// `duration`; all SI). The CLI summary and the report convert for reading (mm, degrees).
+    pub units: BTreeMap<String, String>,
 }
+
+/// The units of [`Summary`]'s numbers, as written in its `units` table.
+pub const SUMMARY_UNITS: [(&str, &str); 12] = [
+    ("time", "s"),
+    ("sample_rate", "Hz"),
+    ("seconds", "s"),
+    ("cop_zmp_distance", "m"),
+    ("force_residual", "N"),
+    ("moment_residual", "N·m"),
+    ("cop_violation_angle", "rad"),
+    ("honda_violation_angle", "rad"),
+    ("min_margin", "m"),
+    ("min_zmp_area_margin", "m"),
+    ("max_normal_force", "N"),
+    ("samples", "count"),
+];
 
 #[derive(Default, Clone, Copy)]
 struct PeakAcc {
@@ -362,6 +382,10 @@ impl SummaryBuilder {
                     max_normal_force: self.contact_max_force[i],
                 })
                 .collect(),
+            units: SUMMARY_UNITS
+                .iter()
+                .map(|(k, u)| ((*k).to_owned(), (*u).to_owned()))
+                .collect(),
         }
     }
 }
@@ -389,8 +413,10 @@ impl Summary {
         }
         let _ = writeln!(
             out,
-            "  {} samples, {:.3} s at {:.1} Hz",
-            self.samples, self.duration, self.sample_rate
+            "  {} samples, {} at {} Hz",
+            self.samples,
+            seconds(self.duration),
+            super::readable::fixed(self.sample_rate, 1)
         );
         let p = &self.phases;
         let _ = writeln!(
@@ -414,8 +440,11 @@ impl Summary {
             Some(d) => {
                 let _ = writeln!(
                     out,
-                    "  CoP-ZMP distance: max {:.4} m at t = {:.3} s, RMS {:.4} m over {} samples",
-                    d.max, d.time, d.rms, d.samples
+                    "  CoP-ZMP distance: max {} at t = {}, RMS {} over {} samples",
+                    mm(d.max),
+                    seconds(d.time),
+                    mm(d.rms),
+                    d.samples
                 );
             }
             None => {
@@ -428,25 +457,29 @@ impl Summary {
         if let (Some(f), Some(m)) = (&self.force_residual, &self.moment_residual) {
             let _ = writeln!(
                 out,
-                "  Newton-Euler residuals: force max {:.3} N (RMS {:.3}), moment max {:.3} N·m (RMS {:.3})",
-                f.max, f.rms, m.max, m.rms
+                "  Newton-Euler residuals: force max {} (RMS {}), moment max {} (RMS {})",
+                newtons(f.max),
+                newtons(f.rms),
+                newton_metres(m.max),
+                newton_metres(m.rms)
             );
         }
         if let Some(h) = &self.honda_violation_angle {
             let _ = writeln!(
                 out,
-                "  Honda virtual ZMP violates the CoP-ZMP condition by up to {:.2}° (t = {:.3} s); pseudo-CoP-ZMP by {:.2e}°",
-                h.max.to_degrees(),
-                h.time,
-                self.cop_violation_angle.map_or(0.0, |c| c.max.to_degrees())
+                "  Honda virtual ZMP violates the CoP-ZMP condition by up to {} (t = {}); pseudo-CoP-ZMP by {}",
+                degrees(h.max),
+                seconds(h.time),
+                degrees(self.cop_violation_angle.map_or(0.0, |c| c.max))
             );
         }
         match &self.min_margin {
             Some(m) => {
                 let _ = writeln!(
                     out,
-                    "  minimum margin: {:.4} m at t = {:.3} s",
-                    m.min, m.time
+                    "  minimum margin: {} at t = {}",
+                    mm(m.min),
+                    seconds(m.time)
                 );
             }
             None => {
@@ -456,8 +489,9 @@ impl Summary {
         if let Some(m) = &self.min_zmp_area_margin {
             let _ = writeln!(
                 out,
-                "  minimum ZMP support-area margin: {:.4} m at t = {:.3} s",
-                m.min, m.time
+                "  minimum ZMP support-area margin: {} at t = {}",
+                mm(m.min),
+                seconds(m.time)
             );
         }
         let mut lines = Vec::new();
