@@ -6,7 +6,8 @@
 //! - takes a screenshot, which must not be blank.
 //!
 //! Skipped, with a message saying so, when no Chromium is found (`COPZMP_CHROMIUM` names the
-//! binary; else `chromium`, `chromium-browser`, `google-chrome` on the `PATH`).
+//! binary; else `chromium`, `chromium-browser`, `google-chrome` on the `PATH`) — unless
+//! `COPZMP_REQUIRE_BROWSER` is set, as `.ci/run` does after installing Debian's `chromium`.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -66,12 +67,13 @@ fn run_chromium(browser: &Path, profile: &Path, extra: &[&str], url: &str) -> (S
     )
 }
 
-fn analyze(trial: &Path, out: &Path) {
+fn analyze(trial: &Path, out: &Path, extra: &[&str]) {
     let run = Command::new(env!("CARGO_BIN_EXE_copzmp"))
         .arg("analyze")
         .arg(trial)
         .arg("-o")
         .arg(out)
+        .args(extra)
         .output()
         .expect("copzmp runs");
     assert!(
@@ -117,10 +119,10 @@ fn ink(png_path: &Path) -> (f64, usize) {
     (inked as f64 / pixels.max(1) as f64, colours.len())
 }
 
-fn check_report(browser: &Path, trial: &str) {
+fn check_report(browser: &Path, trial: &str, extra: &[&str]) {
     let dir = tmp(trial);
     let out = dir.join("out");
-    analyze(&examples().join(format!("{trial}.toml")), &out);
+    analyze(&examples().join(format!("{trial}.toml")), &out, extra);
     let report = out.join("report.html");
     let url = format!("file://{}", report.display());
 
@@ -136,8 +138,9 @@ fn check_report(browser: &Path, trial: &str) {
         ],
         &format!("{url}#selftest"),
     );
+    // The last one: the script's own comment names the element too.
     let start = dom
-        .find("<pre id=\"selftest\">")
+        .rfind("<pre id=\"selftest\">")
         .unwrap_or_else(|| panic!("{trial}: no self-test result in the page; browser log:\n{log}"));
     let rest = &dom[start + "<pre id=\"selftest\">".len()..];
     let json = unescape(&rest[..rest.find("</pre>").unwrap()]);
@@ -188,6 +191,10 @@ fn check_report(browser: &Path, trial: &str) {
 #[test]
 fn report_runs_in_headless_chromium() {
     let Some(browser) = chromium() else {
+        assert!(
+            std::env::var_os("COPZMP_REQUIRE_BROWSER").is_none(),
+            "COPZMP_REQUIRE_BROWSER is set (.ci/run) but no Chromium was found"
+        );
         println!(
             "skipped: no Chromium found (set COPZMP_CHROMIUM or install Debian's `chromium`; .ci/run does)"
         );
@@ -197,6 +204,8 @@ fn report_runs_in_headless_chromium() {
         println!("skipped: examples/flat.toml not found");
         return;
     }
-    check_report(&browser, "flat");
-    check_report(&browser, "stair");
+    check_report(&browser, "flat", &[]);
+    // Two planes (pseudo-CoP-ZMP and Honda's point); without the ZMP support area, which the
+    // flat run covers, to keep the test short.
+    check_report(&browser, "stair", &["--no-zmp-area"]);
 }

@@ -11,6 +11,7 @@ use super::plots::PLOTS;
 use super::readable::{degrees, fixed, mm, newton_metres, newtons, seconds};
 use super::summary::Summary;
 use super::timeline::Timeline;
+use super::Status;
 
 /// Escapes text for HTML.
 ///
@@ -148,7 +149,10 @@ fn summary_rows(summary: &Summary) -> Vec<(String, String)> {
     for (q, reasons) in &summary.undefined {
         let reasons: Vec<_> = reasons
             .iter()
-            .filter(|(k, _)| k.as_str() != "not_requested")
+            .filter(|(k, _)| {
+                k.as_str() != Status::NotApplicable.code()
+                    && k.as_str() != Status::NotRequested.code()
+            })
             .collect();
         if !reasons.is_empty() {
             let r: Vec<String> = reasons.iter().map(|(k, v)| format!("{k}: {v}")).collect();

@@ -498,7 +498,145 @@ fn sample_values(s: &SampleResult, capture_point: Option<Point3>) -> [Option<f64
 
 #[cfg(test)]
 mod tests {
+    use super::super::pipeline::{Agreement, NetCop, Terrain};
+    use super::super::summary::SummaryBuilder;
+    use super::super::Status;
     use super::*;
+    use crate::spatial::{Plane, Vec3};
+    use crate::support::PlaneFrame;
+
+    const FOOT: [[f64; 2]; 4] = [[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]];
+
+    /// A walker-like sample `i` at 1 kHz: CoP = ZMP swaying between y = ±0.1, a distance of
+    /// 1 mm, and `spike` m added to the distance.
+    fn sample(i: usize, spike: f64) -> SampleResult {
+        let t = i as f64 * 1e-3;
+        let y = 0.1 * (std::f64::consts::PI * t).sin();
+        let p = Point3::new(0.02, y, 0.0);
+        SampleResult {
+            index: i,
+            time: t,
+            loaded: if (t % 2.0) < 1.0 { 0b01 } else { 0b11 },
+            phase: if (t % 2.0) < 1.0 {
+                Phase::Single
+            } else {
+                Phase::Double
+            },
+            terrain: Terrain::OnePlane,
+            plane: Plane::horizontal(0.0),
+            cop: Ok(NetCop {
+                point: p,
+                normal_force: 600.0,
+                violation_angle: 0.0,
+            }),
+            honda: Err(Status::NotApplicable),
+            zmp: Ok(p),
+            agreement: Ok(Agreement {
+                distance: 1e-3 + spike,
+                force_residual: Vec3::zeros(),
+                moment_residual: Vec3::zeros(),
+            }),
+            margin: Ok(0.04),
+            zmp_area_margin: Err(Status::NotRequested),
+        }
+    }
+
+    fn run(n: usize, spike_at: usize) -> (Timeline, String) {
+        let names = vec!["left".to_string(), "right".to_string()];
+        let feet = vec![FOOT.to_vec(), FOOT.to_vec()];
+        let mut tl = Timeline::new(n, &names, &feet);
+        let soles = [
+            Some(Pose::translation(0.0, 0.1, 0.0)),
+            Some(Pose::translation(0.0, -0.1, 0.0)),
+        ];
+        let contacts = [ContactResult {
+            normal_force: Ok(300.0),
+            cop: Ok(Point3::new(0.0, 0.1, 0.0)),
+            loaded: true,
+        }; 2];
+        for i in 0..n {
+            let s = sample(i, if i == spike_at { 0.05 } else { 0.0 });
+            tl.add(&s, &contacts, &soles, None, || {
+                let frame = PlaneFrame::from_plane(&s.plane);
+                let pts = soles.iter().flatten().flat_map(|sole| {
+                    FOOT.iter()
+                        .map(move |v| sole * Point3::new(v[0], v[1], 0.0))
+                });
+                SupportPolygon::from_points(&frame, pts).ok()
+            });
+        }
+        let time: Vec<f64> = (0..n).map(|i| i as f64 * 1e-3).collect();
+        let summary = SummaryBuilder::new("t", "", "t.toml", &time, &names).finish();
+        let json = tl.to_json(&summary);
+        (tl, json)
+    }
+
+    /// A one-sample spike of the CoP–ZMP distance is in the max envelope of its frame after
+    /// decimation (100 k samples into 4000 frames), though not at any frame's first sample.
+    #[test]
+    fn a_one_sample_spike_survives_decimation() {
+        let n = 100_000;
+        let spike_at = 54_321; // frame 2172 starts at sample 54 300
+        let (tl, json) = run(n, spike_at);
+        assert_eq!(tl.frames(), MAX_FRAMES);
+        let v: Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(v["decimated"], true);
+        let d = &v["series"]["distance"];
+        let hi: Vec<f64> = d["hi"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        let first: Vec<f64> = d["v"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert_eq!(hi.len(), MAX_FRAMES);
+        let max = hi.iter().copied().fold(0.0, f64::max);
+        assert!((max - 0.051).abs() < 1e-9, "max envelope {max}");
+        let frame = hi.iter().position(|h| *h == max).unwrap();
+        assert_eq!(frame, frame_of(spike_at, n, MAX_FRAMES));
+        assert!(
+            first.iter().all(|x| (*x - 1e-3).abs() < 1e-12),
+            "first samples hold no spike"
+        );
+    }
+
+    /// The page's data does not grow with the trial beyond [`MAX_FRAMES`]: 40 k and 400 k
+    /// samples give the same size within 10 % (phase spans grow, capped at [`MAX_SPANS`]).
+    #[test]
+    fn the_data_size_is_bounded_by_the_frame_count() {
+        let (_, small) = run(40_000, 0);
+        let (_, large) = run(400_000, 0);
+        assert!(
+            large.len() < small.len() * 11 / 10,
+            "{} vs {}",
+            large.len(),
+            small.len()
+        );
+        assert!(large.len() < 3_000_000, "{} bytes", large.len());
+        let (tl, short) = run(1500, 0);
+        assert_eq!(tl.frames(), 1500);
+        let v: Value = serde_json::from_str(&short).unwrap();
+        assert_eq!(v["decimated"], false);
+        assert!(
+            v["series"]["distance"].get("hi").is_none(),
+            "no envelope without decimation"
+        );
+        assert!(
+            v["series"].get("honda.x").is_none(),
+            "absent series are left out"
+        );
+        assert_eq!(v["contacts"][0]["foot"][0].as_array().unwrap().len(), 8);
+        assert_eq!(
+            v["support"][0].as_array().unwrap().len(),
+            8,
+            "two feet side by side: a rectangle"
+        );
+    }
 
     #[test]
     fn rounding_never_gives_negative_zero_and_keeps_short_digits() {
