@@ -344,6 +344,19 @@ fn check_plots_and_report(out: &Path) {
     assert_eq!(html.matches("<svg").count(), 3, "three inline plots");
 }
 
+/// Fails on a number written as a negative zero ("-0", "-0.000", "-0e-3") in `text`.
+fn assert_no_negative_zero(text: &str) {
+    for (i, _) in text.match_indices('-') {
+        let number: String = text[i + 1..]
+            .chars()
+            .take_while(|c| c.is_ascii_digit() || *c == '.' || *c == 'e')
+            .collect();
+        if let Ok(v) = number.trim_end_matches('e').parse::<f64>() {
+            assert!(v != 0.0, "negative zero `-{number}` in: {text}");
+        }
+    }
+}
+
 fn summary(out: &Path) -> serde_json::Value {
     serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap()
 }
@@ -370,6 +383,19 @@ fn flat_ground_weight_shift() {
     ok(&run);
     let stdout = String::from_utf8_lossy(&run.stdout);
     assert!(stdout.contains("CoP-ZMP distance"), "{stdout}");
+    // Numbers for reading: millimetres, no negative zero (the exact CoP = ZMP of this trial
+    // makes distances of rounding size, the case that printed "-0.0000 m").
+    assert!(stdout.contains(" mm at t = "), "{stdout}");
+    assert!(!stdout.contains(" m at t"), "metres printed: {stdout}");
+    assert_no_negative_zero(&stdout);
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    let table = &html[html.find("<table id=\"summary\">").unwrap()..];
+    let table = &table[..table.find("</table>").unwrap()];
+    assert!(table.contains(" mm"), "{table}");
+    assert_no_negative_zero(table);
+    let json = summary(&out);
+    assert_eq!(json["units"]["cop_zmp_distance"], "m");
+    assert_eq!(json["units"]["honda_violation_angle"], "rad");
 
     let csv = Csv::read(&out.join("timeseries.csv"));
     assert_eq!(csv.rows.len(), SAMPLES, "one row per sample");

@@ -52,6 +52,11 @@ window.addEventListener('error', function (e) { window.__copzmpErrors.push(Strin
 (function () { var ce = console.error; console.error = function () { window.__copzmpErrors.push(Array.prototype.join.call(arguments, ' ')); return ce.apply(console, arguments); }; })();\n\
 window.addEventListener('load', function () { if (/selftest/.test(location.hash) && !document.getElementById('selftest')) { var p = document.createElement('pre'); p.id = 'selftest'; p.textContent = JSON.stringify({ ok: false, errors: window.__copzmpErrors, note: 'the report script did not finish' }); document.body.appendChild(p); } });\n";
 
+/// Largest SVG figure inlined in the page, bytes: long trials draw figures of several hundred
+/// kB (thousands of phase spans) that would dominate the page; the interactive part shows the
+/// same data, and the files stay next to the page.
+pub const MAX_INLINE_SVG: usize = 500_000;
+
 fn at(value: String, time: f64) -> String {
     format!("{value} at t = {}", seconds(time))
 }
@@ -229,6 +234,14 @@ pub fn html(summary: &Summary, dir: &Path, timeline: Option<&Timeline>) -> Strin
     for (stem, title) in PLOTS {
         let _ = writeln!(h, "<figure id=\"{stem}\">");
         match std::fs::read_to_string(dir.join(format!("{stem}.svg"))) {
+            Ok(svg) if svg.len() > MAX_INLINE_SVG => {
+                let _ = write!(
+                    h,
+                    "<p>(figure of {} kB, too large to inline: open <code>{stem}.svg</code> or \
+                     <code>{stem}.png</code> next to this page)</p>",
+                    svg.len() / 1000
+                );
+            }
             Ok(svg) => h.push_str(&inline_svg(&svg)),
             Err(e) => {
                 let _ = write!(h, "<p>(plot not available: {})</p>", escape(&e.to_string()));

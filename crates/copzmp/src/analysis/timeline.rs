@@ -611,6 +611,11 @@ mod tests {
     fn the_data_size_is_bounded_by_the_frame_count() {
         let (_, small) = run(40_000, 0);
         let (_, large) = run(400_000, 0);
+        println!(
+            "page data: {} bytes for 40 k samples, {} bytes for 400 k",
+            small.len(),
+            large.len()
+        );
         assert!(
             large.len() < small.len() * 11 / 10,
             "{} vs {}",
