@@ -182,13 +182,16 @@
 
   function buildTopLegend() {
     var items = [];
+    var some = function (a) { return a.some(function (x) { return x && x.length; }); };
     D.contacts.forEach(function (c) {
-      items.push([alpha(c.color, 0.55), c.name + ' foot (dashed, grey: unloaded)']);
+      if (some(c.foot)) items.push([alpha(c.color, 0.55), c.name + ' foot (dashed, grey: unloaded)']);
     });
-    items.push(['#fff;border:2px solid ' + C.support, 'support polygon']);
+    if (some(D.support)) items.push(['#fff;border:2px solid ' + C.support, 'support polygon']);
     if (D.areas.length) items.push(['#fff;border:2px dashed ' + C.zmp_area, 'ZMP support area']);
     POINTS.forEach(function (p) { items.push([C[p.key], p.label]); });
-    if (D.contacts.length) items.push([C.contact_cop, 'each contact\u2019s CoP']);
+    if (D.contacts.some(function (c) { return c.cop_x.some(function (x) { return x !== null; }); })) {
+      items.push([C.contact_cop, 'each contact\u2019s CoP']);
+    }
     $('top-legend').innerHTML = items.map(function (it) {
       return '<span><span class="key" style="background:' + it[0] + '"></span>' + escapeHtml(it[1]) + '</span>';
     }).join('');
