@@ -157,9 +157,9 @@ pub fn analyze_recording(
         &recording.time,
         &names,
     );
-    let mut plot = PlotData::new(n, &names);
     let footprints: Vec<Vec<[f64; 2]>> =
         trial.contacts.iter().map(|c| c.footprint.clone()).collect();
+    let mut plot = PlotData::new(n, &names).with_footprints(&footprints);
     let mut timeline = Timeline::new(n, &names, &footprints);
     let csv_path = out_dir.join("timeseries.csv");
     let step = (n / 100).max(1 << 12);
@@ -171,7 +171,7 @@ pub fn analyze_recording(
             summary.add(s, contacts);
             if options.plots {
                 plot.add(s, contacts);
-                plot.add_footprints(s, &ws.soles, &footprints);
+                plot.add_footprints(s, &ws.soles);
                 plot.add_support(s, || {
                     pipeline.support_polygon(s.loaded, &ws.soles, &s.plane)
                 });

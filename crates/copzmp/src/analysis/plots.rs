@@ -80,6 +80,8 @@ pub struct PlotData {
     /// Footprints (contact index; world vertices, closed) of the loaded contacts, each time the
     /// loaded set changes and the foot has moved since its last drawn footprint.
     pub footprints: Vec<(usize, Vec<[f64; 3]>)>,
+    /// Each contact's footprint polygon, sole frame, m (empty: none).
+    footprint_shapes: Vec<Vec<[f64; 2]>>,
     last_loaded: Option<u64>,
     last_feet: Option<u64>,
 }
@@ -127,6 +129,7 @@ impl PlotData {
             zmp_area_margin: Vec::with_capacity(cap),
             zmp_areas: Vec::new(),
             footprints: Vec::new(),
+            footprint_shapes: Vec::new(),
             last_loaded: None,
             last_feet: None,
         }
@@ -148,20 +151,22 @@ impl PlotData {
         }
     }
 
-    /// Adds the footprints (sole frame, m, placed by `soles`) of the contacts loaded in sample
-    /// `s` when the loaded set changed since the previous sample, skipping a foot that has not
-    /// moved since its last drawn footprint.
-    pub fn add_footprints(
-        &mut self,
-        s: &SampleResult,
-        soles: &[Option<Pose>],
-        footprints: &[Vec<[f64; 2]>],
-    ) {
+    /// The same collector drawing the footprints of the contacts (sole frame, m; an empty one
+    /// for a contact without), see [`PlotData::add_footprints`].
+    pub fn with_footprints(mut self, footprints: &[Vec<[f64; 2]>]) -> Self {
+        self.footprint_shapes = footprints.to_vec();
+        self
+    }
+
+    /// Adds the footprints ([`PlotData::with_footprints`], placed by `soles`) of the contacts
+    /// loaded in sample `s` when the loaded set changed since the previous sample, skipping a
+    /// foot that has not moved since its last drawn footprint.
+    pub fn add_footprints(&mut self, s: &SampleResult, soles: &[Option<Pose>]) {
         if self.last_feet == Some(s.loaded) || self.footprints.len() >= MAX_FOOTPRINTS {
             return;
         }
         self.last_feet = Some(s.loaded);
-        for (i, foot) in footprints.iter().enumerate() {
+        for (i, foot) in self.footprint_shapes.iter().enumerate() {
             if s.loaded & (1 << i) == 0 || foot.is_empty() {
                 continue;
             }
