@@ -669,12 +669,14 @@ fn phase_keys(d: &PlotData) -> Vec<(String, Key)> {
     items
 }
 
+/// A panel of the residual figure: values, title, axis label, scale to the axis unit, colour.
+type Panel<'a> = (&'a [Option<f64>], &'a str, &'a str, f64, RGBColor);
+
 fn residual<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> DrawResult {
     root.fill(&WHITE).map_err(err)?;
     let (t0, t1) = time_range(d);
     let (legend_area, plots) = root.split_vertically(34);
-    // (values, title, axis label, scale to the axis unit, colour)
-    let mut series: Vec<(&[Option<f64>], &str, &str, f64, RGBColor)> = vec![
+    let mut series: Vec<Panel<'_>> = vec![
         (
             &d.distance,
             "CoP-ZMP distance |CD|",

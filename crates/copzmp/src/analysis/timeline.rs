@@ -104,6 +104,9 @@ fn decimals(q: f64) -> usize {
     (-q.log10()).ceil().max(0.0) as usize
 }
 
+/// Values per frame, `None` where undefined.
+type Column = Vec<Option<f64>>;
+
 /// One time series cut into frames: per frame its min, max and the value at the frame's first
 /// sample.
 #[derive(Debug, Clone, Default, Serialize)]
@@ -175,7 +178,7 @@ pub struct Timeline {
     loaded: Vec<u64>,
     series: Vec<Series>,
     contact_force: Vec<Series>,
-    contact_cop: Vec<(Vec<Option<f64>>, Vec<Option<f64>>)>,
+    contact_cop: Vec<(Column, Column)>,
     /// Per contact: the footprint's world x, y per frame, flattened (`2 × vertices` per frame;
     /// `None` when the sole pose is unknown).
     feet: Vec<Vec<Option<f64>>>,
