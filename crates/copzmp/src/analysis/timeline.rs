@@ -19,6 +19,7 @@ use serde::Serialize;
 use serde_json::Value;
 
 use super::pipeline::{ContactResult, SampleResult};
+use super::sinks::{SampleView, Sink};
 use super::summary::Summary;
 use super::Phase;
 use crate::spatial::{Point3, Pose};
@@ -450,6 +451,26 @@ impl Timeline {
             "colors": colors,
         });
         data.to_string()
+    }
+}
+
+impl Sink for Timeline {
+    /// The sample's state (at a frame's first sample) or its envelope; the support polygon per
+    /// frame and the ZMP support area at the frames of [`Timeline::wants_zmp_area`] (when the
+    /// pipeline computes it).
+    fn sample(&mut self, v: &SampleView<'_>) -> std::io::Result<()> {
+        let (s, ws, pipeline) = (v.result, v.workspace, v.pipeline);
+        self.add(s, v.contacts, &ws.soles, None, || {
+            pipeline.support_polygon(s.loaded, &ws.soles, &s.plane)
+        });
+        if let Some(friction) = pipeline.zmp_area_friction() {
+            if self.wants_zmp_area(s) {
+                if let Ok(m) = pipeline.zmp_area(s, &ws.soles, friction, &ws.gravito_inertial) {
+                    self.add_zmp_area(&m.area.polygon);
+                }
+            }
+        }
+        Ok(())
     }
 }
 
