@@ -321,3 +321,49 @@ fn column_sink_equals_the_csv_cell_for_cell() {
         "{numbers} {empty} {codes}"
     );
 }
+
+/// The report's [`Timeline`](copzmp::analysis::timeline::Timeline) allocates nothing per sample:
+/// 40 passes over the flat trial's samples (60 040 samples, 4000 frames of 15) with footprints
+/// placed by the sole poses allocate only when the phase-span list grows (amortised, a few
+/// times), not per sample or per frame (support polygons are computed by the caller, here none).
+#[test]
+fn the_report_timeline_does_not_allocate_per_sample() {
+    use copzmp::analysis::batch::pipeline_for;
+    use copzmp::analysis::timeline::Timeline;
+    let Ok(trial) = Trial::read(&examples().join("flat.toml")) else {
+        println!("skipped: examples/flat.toml not found");
+        return;
+    };
+    let rec = Recording::load(&trial).unwrap();
+    let p = pipeline_for(&rec, false).unwrap();
+    let names: Vec<String> = trial.contacts.iter().map(|c| c.name.clone()).collect();
+    let feet: Vec<Vec<[f64; 2]>> = trial.contacts.iter().map(|c| c.footprint.clone()).collect();
+    let mut samples = Vec::new();
+    p.run(&rec, |s, contacts, ws| {
+        samples.push((*s, contacts.to_vec(), ws.soles.clone()));
+        Ok::<(), std::convert::Infallible>(())
+    })
+    .unwrap();
+    let passes = 40;
+    let n = passes * samples.len();
+    let mut timeline = Timeline::new(n, &names, &feet);
+    let mut fed = 0;
+    let before = allocations();
+    for pass in 0..passes {
+        for (s, contacts, soles) in &samples {
+            let mut s = *s;
+            s.index += pass * samples.len();
+            s.time += pass as f64 * 10.0;
+            timeline.add(&s, contacts, soles, None, || None);
+            fed += 1;
+        }
+    }
+    let after = allocations();
+    assert_eq!(fed, n);
+    assert_eq!(timeline.frames(), 4000);
+    assert!(
+        after - before <= 20,
+        "{} allocations for {n} samples",
+        after - before
+    );
+}
