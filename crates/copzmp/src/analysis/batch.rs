@@ -14,6 +14,7 @@ use super::report::write_report;
 use super::sinks::CsvSink;
 use super::sources::{AnalysisError, Recording};
 use super::summary::{Summary, SummaryBuilder};
+use super::timeline::Timeline;
 use crate::io::atomic::write_atomically;
 use crate::io::trial::Trial;
 
@@ -165,7 +166,12 @@ pub fn analyze_recording(
         &names,
     )
     .with_origin(recording.start_stamp_ns, &recording.warnings);
-    let mut plot = options.plots.then(|| PlotData::new(n, &names));
+    let footprints: Vec<Vec<[f64; 2]>> =
+        trial.contacts.iter().map(|c| c.footprint.clone()).collect();
+    let mut plot = options
+        .plots
+        .then(|| PlotData::new(n, &names).with_footprints(&footprints));
+    let mut timeline = options.plots.then(|| Timeline::new(n, &names, &footprints));
     let csv_path = out_dir.join("timeseries.csv");
     let step = (n / 100).max(1 << 12);
     let mut progress_sink = Progress(|i| {
@@ -177,7 +183,12 @@ pub fn analyze_recording(
         let mut csv = CsvSink::new(w, &names)?;
         pipeline.run_into(
             recording,
-            &mut (&mut csv, &mut summary, &mut plot, &mut progress_sink),
+            &mut (
+                &mut csv,
+                &mut summary,
+                (&mut plot, &mut timeline),
+                &mut progress_sink,
+            ),
         )
     })
     .map_err(io(&csv_path))?;
@@ -189,13 +200,13 @@ pub fn analyze_recording(
     let mut files = vec![csv_path, json];
 
     let t = Instant::now();
-    if let Some(plot) = &plot {
+    if let (Some(plot), Some(timeline)) = (&plot, &timeline) {
         let plots = write_plots(out_dir, plot).map_err(|e| AnalysisError::Io {
             path: out_dir.to_path_buf(),
             source: std::io::Error::other(e.to_string()),
         })?;
         files.extend(plots);
-        write_report(out_dir, &summary).map_err(io(&out_dir.join("report.html")))?;
+        write_report(out_dir, &summary, timeline).map_err(io(&out_dir.join("report.html")))?;
         files.push(out_dir.join("report.html"));
     }
     Ok(TrialOutcome {

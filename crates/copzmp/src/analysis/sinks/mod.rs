@@ -80,11 +80,12 @@ impl Sink for super::summary::SummaryBuilder {
 }
 
 impl Sink for super::plots::PlotData {
-    /// The sample's points, the support polygon when the loaded contacts change, and the ZMP
+    /// The sample's points, the footprints and support polygon when the loaded contacts change, and the ZMP
     /// support area at a few instants (when the pipeline computes it).
     fn sample(&mut self, v: &SampleView<'_>) -> std::io::Result<()> {
         let (s, ws, pipeline) = (v.result, v.workspace, v.pipeline);
         self.add(s, v.contacts);
+        self.add_footprints(s, &ws.soles);
         self.add_support(s, || {
             pipeline.support_polygon(s.loaded, &ws.soles, &s.plane)
         });
