@@ -3,7 +3,9 @@
 
     python3 tools/make_bad_inputs.py          # rewrites tests/bad_inputs/ (standard library only)
 
-C3D cases: the script first writes a small valid C3D itself (Intel processor, float storage, two
+C3D cases (parser `c3d`: refused with an error; parser `c3d_warning`: a defect the reader reads
+on despite, with a warning of that variant, see docs/formats.md "C3D: tolerant and strict rules"):
+the script first writes a small valid C3D itself (Intel processor, float storage, two
 3-D points, 8 analog channels, one type-2 or type-4 force plate; layout from the public C3D user
 guide), then corrupts one field of it per case. Text cases (URDF, CSV, trial, segments) are written
 literally. Each case has an entry in expected.toml: the file, the parser that reads it, the error
@@ -72,7 +74,7 @@ def entries(plate_type=2, channel=None, cal=None, corners=None, used_plates=1):
 
 
 def c3d(ents=None, frames=10, points=2, analog_per_frame=16, spf=2, scale=-0.1, rate=50.0,
-        proc=84):
+        proc=84, fz=600.0, last_frame=None, stored_frames=None):
     """A C3D file; the header fields and the parameter list can be overridden."""
     params = bytearray([1, 0x50, 0, proc])
     for g, name, kind, dims, vals in ents if ents is not None else entries():
@@ -93,17 +95,18 @@ def c3d(ents=None, frames=10, points=2, analog_per_frame=16, spf=2, scale=-0.1, 
     params += b"\x00" * (nblocks * 512 - len(params))
     header = bytearray(512)
     header[0], header[1] = 2, 0x50
-    for word, b in [(2, i16(points)), (3, i16(analog_per_frame)), (4, i16(1)), (5, i16(frames)),
+    last = frames if last_frame is None else last_frame
+    for word, b in [(2, i16(points)), (3, i16(analog_per_frame)), (4, i16(1)), (5, i16(last)),
                     (6, i16(10)), (7, f32(scale)), (9, i16(2 + nblocks)), (10, i16(spf)),
                     (11, f32(rate))]:
         header[2 * (word - 1):2 * (word - 1) + len(b)] = b
     out = bytearray(header) + params
-    for fr in range(frames):
+    for fr in range(frames if stored_frames is None else stored_frames):
         for p in range(points):
             out += f32(10.0 * fr + p) + f32(-5.0) + f32(100.0 + p) + f32(3.0)
         for k in range(spf):
             for c in range(analog_per_frame // max(spf, 1)):
-                v = -600.0 if c == 2 and fr >= 2 else float((fr * 31 + c * 17) % 50 - 25)
+                v = fz if c == 2 and fr >= 2 else float((fr * 31 + c * 17) % 50 - 25)
                 out += f32(v)
     out += b"\x00" * (-len(out) % 512)
     return bytes(out)
@@ -138,45 +141,133 @@ def c3d_cases():
     b = bytearray(valid)
     b[8:10] = struct.pack("<H", 65535)
     case("c3d/absurd_frame_count.c3d", "c3d", "Truncated", "frames × frame size", bytes(b))
+    # Analog values per frame that contradict ANALOG:RATE / POINT:RATE: the data-section size
+    # decides (the rate's 2 samples per frame fill it), with a warning.
     b = bytearray(valid)
     b[4:6] = i16(30000)
-    case("c3d/absurd_analog_count.c3d", "c3d", "Truncated", "frames × frame size", bytes(b))
+    case("c3d/absurd_analog_count.c3d", "c3d_warning", "AnalogSamplesConflict", "2 taken",
+         bytes(b))
     b = bytearray(valid)
     b[4:6] = i16(30001)  # not a multiple of ANALOG:USED = 8
-    case("c3d/analog_count_not_multiple.c3d", "c3d", "AbsurdCount", "ANALOG:USED", bytes(b))
+    case("c3d/analog_count_not_multiple.c3d", "c3d_warning", "AnalogSamplesConflict",
+         "30001 values", bytes(b))
+    b = bytearray(valid)
+    b[4:6] = i16(30001)
+    b[18:20] = i16(0)  # and header word 10 = 0
+    ents = [e for e in entries() if not (e[0] == 2 and e[1] == "RATE")]
+    bb = bytearray(c3d(ents))
+    bb[4:6] = i16(30001)
+    bb[18:20] = i16(0)
+    case("c3d/analog_count_no_reading.c3d", "c3d", "AbsurdCount", "ANALOG:USED", bytes(bb))
     b = bytearray(valid)
     b[6:8] = i16(20)  # first frame after the last (10)
     case("c3d/last_frame_before_first.c3d", "c3d", "AbsurdCount", "first frame 20", bytes(b))
+    # Frame count: header vs POINT:FRAMES, decided by the data-section size.
+    frames_param = entries() + [(1, "FRAMES", 2, [], [10])]
+    case("c3d/frames_header_short.c3d", "c3d_warning", "FrameCountConflict", "10 frames taken",
+         c3d(frames_param, last_frame=3))
+    frames_param = entries() + [(1, "FRAMES", 2, [], [4])]
+    case("c3d/frames_parameter_short.c3d", "c3d_warning", "FrameCountConflict",
+         "POINT:FRAMES says 4", c3d(frames_param))
+    frames_param = entries() + [(1, "FRAMES", 2, [], [40])]
+    case("c3d/frames_none_fits.c3d", "c3d", "Inconsistent", "POINT:FRAMES",
+         c3d(frames_param, last_frame=30))
+    # Analog samples per frame: header 1, ANALOG:RATE / POINT:RATE and the data 2.
+    case("c3d/analog_samples_header_wrong.c3d", "c3d_warning", "AnalogSamplesConflict",
+         "ANALOG:RATE / POINT:RATE gives 2",
+         c3d(analog_per_frame=16, spf=2)[:4] + i16(8) + c3d(analog_per_frame=16, spf=2)[6:])
+    ents = [e for e in entries() if not (e[0] == 2 and e[1] == "RATE")]
+    case("c3d/analog_rate_missing.c3d", "c3d_warning", "AnalogRateMissing", "100 Hz", c3d(ents))
     # Parameter section.
     b = bytearray(valid)
     b[pstart + 4 + 2 + 5:pstart + 4 + 2 + 5 + 2] = i16(30000)  # POINT group's offset to next
-    case("c3d/param_offset_past_section.c3d", "c3d", "BadEntry", "POINT", bytes(b))
+    case("c3d/param_offset_past_section.c3d", "c3d_warning", "ParameterOffsetRepaired", "POINT",
+         bytes(b))
+    b = bytearray(valid)
+    b[pstart + 4 + 2 + 5:pstart + 4 + 2 + 5 + 2] = i16(-1)  # negative offset (c3d.org sample_18)
+    case("c3d/param_offset_negative.c3d", "c3d_warning", "ParameterOffsetRepaired", "-1",
+         bytes(b))
+    b = bytearray(valid)
+    # Byte-swapped offset (a MIPS writer that did not swap one entry): 0x1600 instead of 0x0016.
+    off = struct.unpack("<h", b[pstart + 11:pstart + 13])[0]
+    b[pstart + 11:pstart + 13] = struct.pack(">h", off)
+    case("c3d/param_offset_byteswapped.c3d", "c3d_warning", "ParameterOffsetRepaired", "POINT",
+         bytes(b))
+    # Entries past the declared parameter blocks (before the data): read on, as BTK.
+    ents = entries() + [(1, "LABELS", -1, [4, 2], b"HEELTOE ")] + [
+        (5, "FILL%d" % i, -1, [200], b"x" * 200) for i in range(3)]
+    ents.insert(len(ents) - 3, (-5, "PADDING", None, [], []))
+    grown = bytearray(c3d(ents))
+    grown[pstart + 2] = 1  # declare one block; the entries run into the next
+    case("c3d/param_past_declared_blocks.c3d", "c3d_warning", "ParameterSectionOverrun",
+         "1 parameter blocks", bytes(grown))
+    # A garbage entry (control bytes for a name) ends the section, as in c3d.org sample_18.
     ents = entries()
-    ents[1] = (1, "USED", 7, [], [2])  # unknown type code 7
-    case("c3d/param_bad_type.c3d", "c3d", "BadEntry", "USED", c3d(ents))
+    ents.append((-9, "\x01\x02\x03", None, [], []))
+    case("c3d/param_garbage_entry.c3d", "c3d_warning", "ParameterSectionCut", "not a C3D name",
+         c3d(ents))
+    ents = entries()
+    ents[1] = (1, "USED", 7, [], [2])  # unknown type code 7: the entry is skipped
+    case("c3d/param_bad_type.c3d", "c3d_warning", "ParameterEntrySkipped", "unknown data type",
+         c3d(ents))
+    ents = entries()
+    ents[6] = (2, "USED", 7, [], [8])  # a needed entry skipped: then it is missing
+    case("c3d/param_bad_type_needed.c3d", "c3d", "MissingParameter", "ANALOG:USED", c3d(ents))
     ents = entries()
     ents[7] = (2, "SCALE", 4, [200, 200], [-0.5] * 8)  # dims claim 40 000 values
-    case("c3d/param_dims_too_large.c3d", "c3d", "BadEntry", "SCALE", c3d(ents))
+    case("c3d/param_dims_too_large.c3d", "c3d_warning", "ParameterEntrySkipped", "SCALE",
+         c3d(ents))
     ents = entries()
     ents[7] = (2, "SCALE", 4, [3], [-0.5] * 3)  # 3 scales for 8 channels
-    case("c3d/analog_scale_too_short.c3d", "c3d", "BadParameter", "ANALOG:SCALE", c3d(ents))
-    # Force plates.
-    case("c3d/unsupported_plate_type.c3d", "c3d", "UnsupportedPlateType", "plate type 9",
+    case("c3d/analog_scale_too_short.c3d", "c3d_warning", "AnalogScalingShort", "ANALOG:SCALE",
+         c3d(ents))
+    ents = entries()
+    ents[8] = (2, "OFFSET", 2, [5], [0] * 5)
+    case("c3d/analog_offset_too_short.c3d", "c3d_warning", "AnalogScalingShort",
+         "channels 6 to 8 use 0", c3d(ents))
+    ents = entries()
+    ents[8] = (2, "OFFSET", 4, [8], [0.5] * 8)
+    case("c3d/analog_offset_not_integer.c3d", "c3d_warning", "NonIntegerOffset", "0.5",
+         c3d(ents))
+    ents = entries() + [(2, "FORMAT", -1, [8], b"UNSIGNED")]
+    ents[8] = (2, "OFFSET", 2, [8], [-3] + [0] * 7)
+    case("c3d/analog_unsigned_negative_offset.c3d", "c3d_warning", "UnsignedNegativeOffsets",
+         "65533", c3d(ents))
+    # Units and sign.
+    ents = [e for e in entries() if not (e[0] == 1 and e[1] == "UNITS")]
+    case("c3d/units_absent_mm.c3d", "c3d_warning", "LengthUnitInferred", "read as mm", c3d(ents))
+    case("c3d/plate_stores_action.c3d", "c3d_warning", "PlateSignFlipped", "force plate 1",
+         c3d(fz=-600.0))
+    # Force plates: a file whose only plate is bad is refused (nothing to compute) ...
+    case("c3d/unsupported_plate_type.c3d", "c3d", "NoUsablePlate", "plate type 9",
          c3d(entries(plate_type=9)))
-    case("c3d/channel_out_of_range.c3d", "c3d", "BadParameter", "FORCE_PLATFORM:CHANNEL",
+    case("c3d/channel_out_of_range.c3d", "c3d", "NoUsablePlate", "FORCE_PLATFORM:CHANNEL",
          c3d(entries(channel=[1, 2, 3, 4, 5, 40])))
-    case("c3d/channel_zero.c3d", "c3d", "BadParameter", "FORCE_PLATFORM:CHANNEL",
+    case("c3d/channel_zero.c3d", "c3d", "NoUsablePlate", "FORCE_PLATFORM:CHANNEL",
          c3d(entries(channel=[0, 2, 3, 4, 5, 6])))
-    case("c3d/cal_matrix_wrong_size.c3d", "c3d", "BadParameter", "FORCE_PLATFORM:CAL_MATRIX",
+    case("c3d/cal_matrix_wrong_size.c3d", "c3d", "NoUsablePlate", "FORCE_PLATFORM:CAL_MATRIX",
          c3d(entries(plate_type=4, cal=([5, 5, 1], [1.0] * 25))))
-    case("c3d/cal_matrix_missing.c3d", "c3d", "MissingParameter", "CAL_MATRIX",
+    case("c3d/cal_matrix_missing.c3d", "c3d", "NoUsablePlate", "CAL_MATRIX",
          c3d(entries(plate_type=4)))
-    case("c3d/plates_used_more_than_types.c3d", "c3d", "BadParameter", "FORCE_PLATFORM",
-         c3d(entries(used_plates=3)))
-    case("c3d/nan_corners.c3d", "c3d", "Plate", "force plate 1",
+    case("c3d/nan_corners.c3d", "c3d", "NoUsablePlate", "force plate 1",
          c3d(entries(corners=[math.nan] * 12)))
-    case("c3d/degenerate_corners.c3d", "c3d", "Plate", "force plate 1",
+    case("c3d/degenerate_corners.c3d", "c3d", "NoUsablePlate", "force plate 1",
          c3d(entries(corners=[0.0] * 12)))
+    # ... one bad plate among good ones costs that plate only.
+    case("c3d/plates_used_more_than_types.c3d", "c3d_warning", "PlateUnusable",
+         "FORCE_PLATFORM:TYPE", c3d(entries(used_plates=3)))
+    good = [400, 0, 0, 0, 0, 0, 0, 600, 0, 400, 600, 0]
+    for name, t, corners2, status in [
+            ("second_plate_corrupt_corners", 2, [1e10] * 12, "invalid_geometry"),
+            ("second_plate_type5", 5, good, "unsupported_type"),
+            ("second_plate_type6", 6, good, "unsupported_type")]:
+        ents = [e for e in entries() if not (e[0] == 3 and e[1] in ("USED", "TYPE", "CORNERS",
+                                                                   "ORIGIN", "CHANNEL"))]
+        ents += [(3, "USED", 2, [], [2]), (3, "TYPE", 2, [2], [2, t]),
+                 (3, "CORNERS", 4, [3, 4, 2], good + corners2),
+                 (3, "ORIGIN", 4, [3, 2], [1.5, -2.0, 40.0] * 2),
+                 (3, "CHANNEL", 2, [6, 2], list(range(1, 7)) * 2)]
+        case(f"c3d/{name}.c3d", "c3d_warning", "PlateUnusable", status, c3d(ents))
     # Every rate unusable (header NaN, POINT:RATE NaN, ANALOG:RATE NaN): the sample times would
     # be NaN. Found by this corpus; the reader used to accept it.
     nan_rates = [(g, n, k, d, [math.nan]) if n == "RATE" else (g, n, k, d, v)

@@ -4,6 +4,9 @@
 //! - of the expected variant (the variant names of `{:?}`, outer then inner),
 //! - whose message contains the expected substring (file, line, key, joint, parameter or offset)
 //!   and, for the text formats, the file name,
+//! - (`c3d_warning` cases: a C3D the reader reads on despite a defect; it must be read with a
+//!   warning of the expected variant and text, see `docs/formats.md`, "C3D: tolerant and strict
+//!   rules"),
 //! - (`recording` cases: a trial that parses, whose model, motion or sensor files do not fit it,
 //!   read by `analysis::source::Recording::load`),
 //! - within [`MAX_CASE_TIME`] and [`MAX_CASE_PEAK_BYTES`] of heap above what was live before it
@@ -131,6 +134,20 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
                 Ok(_) => ok("C3D and its force-plate series"),
             },
         },
+        // A file the reader reads on despite a defect: it must be read (series included) *with*
+        // a warning, whose `{:?}` and message are checked like an error's.
+        "c3d_warning" => {
+            match C3d::read(path).and_then(|f| f.force_plate_series(&PlateOptions::default())) {
+                Err(x) => Err(format!("refused instead of read with a warning: {x}")),
+                Ok(s) if s.warnings.is_empty() => ok("C3D without any warning"),
+                Ok(s) => {
+                    let debug: Vec<String> = s.warnings.iter().map(|w| format!("{w:?}")).collect();
+                    let text: Vec<String> = s.warnings.iter().map(|w| w.to_string()).collect();
+                    // `has_variant` looks at the start: put the first matching warning first.
+                    Ok(Err((debug.join(" | "), text.join(" | "))))
+                }
+            }
+        }
         "urdf" => match Model::from_urdf_file(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("model"),
@@ -178,6 +195,10 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
 /// Whether `debug` (a `{:?}` rendering) has `variant` as an enum variant: `Variant {`, `Variant(`
 /// or a unit `Variant` at its start.
 fn has_variant(debug: &str, variant: &str) -> bool {
+    // Several warnings are joined by ` | `: any of them may carry the variant.
+    if debug.contains(" | ") {
+        return debug.split(" | ").any(|d| has_variant(d, variant));
+    }
     variant.is_empty()
         || debug == variant
         || [" {", "("].iter().any(|end| {
@@ -283,7 +304,7 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                     .unwrap_or("");
                 // A C3D error names the byte offset or parameter; a recording error names the data file
                 // it is about (the `contains` substring), which is not the trial file.
-                if !["c3d", "recording"].contains(&case.parser.as_str())
+                if !["c3d", "c3d_warning", "recording"].contains(&case.parser.as_str())
                     && !message.contains(file_name)
                 {
                     failures.push(format!(

@@ -83,7 +83,7 @@ fn compare(rel: &str, stem: &str, expected_types: &[u8]) -> Option<(usize, usize
     let types: Vec<u8> = series
         .plates
         .iter()
-        .map(|p| p.plate.kind.c3d_type())
+        .map(|p| p.usable().unwrap().kind.c3d_type())
         .collect();
     assert_eq!(types, expected_types, "{rel}: plate types");
     // Analog channels: scaled values agree with ezc3d's.
@@ -101,7 +101,7 @@ fn compare(rel: &str, stem: &str, expected_types: &[u8]) -> Option<(usize, usize
     let mm = 1e3; // ours in m and N·m, ezc3d in mm and N·mm
     let (mut rows, mut loaded) = (0, 0);
     for row in plate_rows(stem) {
-        let s = series.sample(row.sample, row.plate);
+        let s = series.sample(row.sample, row.plate).unwrap();
         let ctx = format!("{rel} sample {} plate {}", row.sample, row.plate + 1);
         let f = s.wrench.force;
         let m = s.wrench.moment * mm; // about the surface centre, as ezc3d's
@@ -194,7 +194,7 @@ fn combined_cop_of_two_floor_plates() {
     let s = f.force_plate_series(&PlateOptions::default()).unwrap();
     let mut both = 0;
     for k in 0..s.len() {
-        let (a, b) = (s.sample(k, 0), s.sample(k, 1));
+        let (a, b) = (s.sample(k, 0).unwrap(), s.sample(k, 1).unwrap());
         if let (Ok(ca), Ok(cb)) = (&a.cop, &b.cop) {
             both += 1;
             let c = s.combined[k]
@@ -603,7 +603,16 @@ fn all_processors_and_storages_read_the_same_values() {
                     }
                 }
                 let s = f.force_plate_series(&PlateOptions::default()).unwrap();
-                assert_eq!(s.samples, ref_series.samples, "{processor:?} float={float}");
+                assert_eq!(s.len(), ref_series.len());
+                for k in 0..s.len() {
+                    for p in 0..s.plates.len() {
+                        assert_eq!(
+                            s.sample(k, p),
+                            ref_series.sample(k, p),
+                            "{processor:?} float={float}"
+                        );
+                    }
+                }
             }
         }
     }
@@ -614,7 +623,7 @@ fn synthetic_type4_applies_the_calibration_by_columns() {
     let spec = Spec::new(Processor::Intel, false, 4);
     let f = C3d::from_bytes(&spec.build()).unwrap();
     let s = f.force_plate_series(&PlateOptions::default()).unwrap();
-    let plate = &s.plates[0].plate;
+    let plate = s.plates[0].usable().unwrap();
     // CAL(6,1) = 0.02 (column-major: element 6 of column 1) adds 0.02·ch1 to Mz; CAL(5,3) = 0.03.
     let ch = f.analog.sample(7);
     let mz = ch[5] + 0.02 * ch[0];
@@ -627,7 +636,7 @@ fn synthetic_type4_applies_the_calibration_by_columns() {
     let o = nalgebra::Vector3::new(-1.5, 2.0, -40.0);
     let f_p = nalgebra::Vector3::new(fx, fy, fz);
     let m_p = nalgebra::Vector3::new(ch[3], my, mz) + f_p.cross(&o);
-    let w = s.sample(7, 0).wrench;
+    let w = s.sample(7, 0).unwrap().wrench;
     let to_lab = |v: nalgebra::Vector3<f64>| nalgebra::Vector3::new(v.x, -v.y, -v.z);
     // The calibration is stored as f32 (0.01 → 0.0099999998): 1e-6 covers that rounding.
     assert!(
@@ -637,7 +646,10 @@ fn synthetic_type4_applies_the_calibration_by_columns() {
         to_lab(f_p)
     );
     assert!((w.moment - to_lab(m_p) * 1e-3).norm() < 1e-6);
-    assert!(s.sample(7, 0).cop.is_ok(), "loaded: Fz up in the lab");
+    assert!(
+        s.sample(7, 0).unwrap().cop.is_ok(),
+        "loaded: Fz up in the lab"
+    );
     assert_eq!(plate.surface.point, Point3::new(0.2, 0.3, 0.0));
 }
 
@@ -654,7 +666,7 @@ fn zero_baseline_subtracts_the_zero_frames_mean() {
     // ZERO = [1, 2]: frames 1-2 are samples 0-3, where Fz is unloaded (raw 2048 → 0): the Fz
     // baseline is 0, the Fx baseline the mean of the first four Fx values.
     let fx0: f64 = (0..4).map(|k| f.analog.sample(k)[0]).sum::<f64>() / 4.0;
-    let d = plain.sample(9, 0).wrench.force - zeroed.sample(9, 0).wrench.force;
+    let d = plain.sample(9, 0).unwrap().wrench.force - zeroed.sample(9, 0).unwrap().wrench.force;
     assert!((d.x - fx0).abs() < 1e-12, "{d:?} {fx0}");
     assert!(d.z.abs() < 1e-12);
 }
@@ -718,31 +730,61 @@ fn hostile_pointers_and_counts_are_named_errors() {
     let mut b = good.clone();
     b[6..8].copy_from_slice(&20i16.to_le_bytes());
     expect_err(&b, "before the first frame");
-    // Analog values per frame not a multiple of ANALOG:USED.
+    // Analog values per frame not a multiple of ANALOG:USED: ANALOG:RATE / POINT:RATE gives the
+    // samples per frame that fill the data section, read with a warning ...
     let mut b = good.clone();
     b[4..6].copy_from_slice(&15i16.to_le_bytes());
+    let f = expect_warning(&b, "analog_samples_conflict");
+    assert_eq!(f.analog.samples_per_frame, spec.samples_per_frame);
+    assert_eq!(
+        f.analog.values,
+        C3d::from_bytes(&good).unwrap().analog.values
+    );
+    // ... and refused when nothing else gives it.
+    let mut entries = spec.entries();
+    entries.retain(|e| !(e.group == 2 && e.name == "RATE"));
+    let mut b = spec.build_with(&entries);
+    b[4..6].copy_from_slice(&15i16.to_le_bytes());
+    b[18..20].copy_from_slice(&0i16.to_le_bytes());
     expect_err(&b, "not a multiple of ANALOG:USED");
 }
 
+/// Reads `bytes` (series included), which must succeed with a warning of code `code`.
+fn expect_warning(bytes: &[u8], code: &str) -> C3d {
+    let f = C3d::from_bytes(bytes).unwrap_or_else(|e| panic!("expected a warning {code}, got {e}"));
+    let s = f
+        .force_plate_series(&PlateOptions::default())
+        .unwrap_or_else(|e| panic!("expected a warning {code}, got {e}"));
+    assert!(
+        s.warnings.iter().any(|w| w.code() == code),
+        "expected a warning {code}, got {:?}",
+        s.warnings
+    );
+    f
+}
+
+/// Damaged parameter entries are read on, with a warning, when what follows can still be found;
+/// the values read are those of the intact file.
 #[test]
-fn hostile_parameter_entries_are_named_errors() {
+fn hostile_parameter_entries_are_read_on_with_warnings() {
     let spec = Spec::new(Processor::Intel, false, 2);
     let good = spec.build();
+    let intact = C3d::from_bytes(&good).unwrap();
     let first_param = 512 + 4 + 2 + 5 + 3; // after the POINT group entry
-                                           // Negative offset to the next entry.
+                                           // Negative offset to the next entry: continued after the entry's own bytes.
     let mut b = good.clone();
     let off = first_param + 2 + 4; // "USED" entry: nchars, id, name (4), offset
     b[off..off + 2].copy_from_slice(&(-8i16).to_le_bytes());
-    let e = expect_err(&b, "negative offset");
-    assert!(
-        matches!(&e, C3dError::BadEntry { entry, .. } if entry == "USED"),
-        "{e}"
-    );
-    // Offset past the end of the section.
+    let f = expect_warning(&b, "parameter_offset_repaired");
+    assert_eq!(f.parameters, intact.parameters);
+    assert_eq!(f.analog, intact.analog);
+    // Offset past the end of the section: the same.
     let mut b = good.clone();
     b[off..off + 2].copy_from_slice(&30000i16.to_le_bytes());
-    expect_err(&b, "past the end of the parameter section");
-    // A dimension that makes the data run past the entry (SCALE of ANALOG: 8 floats → 200).
+    let f = expect_warning(&b, "parameter_offset_repaired");
+    assert_eq!(f.parameters, intact.parameters);
+    // A dimension that makes the data run past the next entry (ANALOG:SCALE: 8 floats → 200):
+    // the entry is skipped, the file reads with unit scales (a second warning says so).
     let mut b = good.clone();
     // ANALOG:SCALE: name length 5, group 2, "SCALE"; j points at the name.
     let j = 2
@@ -750,32 +792,53 @@ fn hostile_parameter_entries_are_named_errors() {
             .find(|&i| b[i..].starts_with(b"\x05\x02SCALE"))
             .unwrap();
     b[j + 5 + 2 + 2] = 200; // type, ndims, dims[0]
-    let e = expect_err(&b, "runs past the entry");
-    assert!(
-        matches!(&e, C3dError::BadEntry { entry, .. } if entry == "SCALE"),
-        "{e}"
+    let f = expect_warning(&b, "parameter_entry_skipped");
+    assert!(f.parameters.get("ANALOG", "SCALE").is_none());
+    assert_eq!(
+        f.parameters.parameters.len(),
+        intact.parameters.parameters.len() - 1
     );
-    // Unknown data type.
+    // Unknown data type: skipped too.
     let mut b = good.clone();
     b[j + 5 + 2] = 3;
-    expect_err(&b, "unknown data type 3");
-    // Seven dimensions of 255: ~7e16 values, rejected by the entry bound, not allocated.
+    let f = expect_warning(&b, "parameter_entry_skipped");
+    assert!(f
+        .warnings
+        .iter()
+        .any(|w| w.to_string().contains("unknown data type 3")));
+    // Seven dimensions of 255: ~7e16 values, rejected by the section bound, not allocated.
     let mut b = good.clone();
     b[j + 5 + 2 + 1] = 7;
     for d in 0..7 {
         b[j + 5 + 2 + 2 + d] = 255;
     }
-    expect_err(&b, "runs past the entry");
+    expect_warning(&b, "parameter_entry_skipped");
+    // A name of control bytes is not an entry: the section ends there (here before ANALOG:USED,
+    // so the file is then refused for want of it; tests/bad_inputs has the read-on case).
+    let mut b = good.clone();
+    b[first_param + 2] = 0x01;
+    expect_err(&b, "ANALOG:USED is missing");
 }
 
 #[test]
-fn bad_force_platform_parameters_are_named_errors() {
+fn bad_force_platform_parameters_cost_their_plate_only() {
+    use copzmp::io::c3d::PlateStatus;
+    // A file whose only plate is bad is refused, naming the plate and the reason.
     for t in [5i16, 6, 11, -1] {
         let e = expect_err(
             &Spec::new(Processor::Intel, false, t).build(),
-            &format!("unsupported plate type {t}"),
+            &format!("force plate 1: unsupported plate type {t}"),
         );
-        assert!(matches!(e, C3dError::UnsupportedPlateType { plate: 1, .. }));
+        assert!(matches!(e, C3dError::NoUsablePlate { .. }));
+        // ... while --info still describes it: the plate with its typed status.
+        let f = C3d::from_bytes(&Spec::new(Processor::Intel, false, t).build()).unwrap();
+        let set = f.force_plates(&PlateOptions::default()).unwrap();
+        assert_eq!(
+            set.plates[0].plate,
+            Err(PlateStatus::UnsupportedType {
+                plate_type: t as i64
+            })
+        );
     }
     let spec = Spec::new(Processor::Intel, false, 2);
     let mut entries = spec.entries();
@@ -786,7 +849,7 @@ fn bad_force_platform_parameters_are_named_errors() {
     }
     expect_err(
         &spec.build_with(&entries),
-        "analog channel 99 does not exist",
+        "analog channel 99, which does not exist",
     );
     let spec4 = Spec::new(Processor::Intel, false, 4);
     let entries: Vec<Entry> = spec4
@@ -798,7 +861,7 @@ fn bad_force_platform_parameters_are_named_errors() {
         &spec4.build_with(&entries),
         "FORCE_PLATFORM:CAL_MATRIX is missing",
     );
-    assert!(matches!(e, C3dError::MissingParameter { .. }));
+    assert!(matches!(e, C3dError::NoUsablePlate { .. }));
     let mut entries = spec.entries();
     for e in entries.iter_mut() {
         if e.name == "CORNERS" {
@@ -806,6 +869,67 @@ fn bad_force_platform_parameters_are_named_errors() {
         }
     }
     expect_err(&spec.build_with(&entries), "corners do not define a plane");
+    // Two plates, the second with corrupt corners (1e10): the first is computed exactly as
+    // alone, the second has no samples and its status; one warning names it, once.
+    let mut entries = spec.entries();
+    for e in entries.iter_mut() {
+        match e.name {
+            "USED" if e.group == 3 => e.val = Val::Int(vec![2]),
+            "TYPE" => {
+                e.dims = vec![2];
+                e.val = Val::Int(vec![2, 2]);
+            }
+            "CORNERS" => {
+                e.dims = vec![3, 4, 2];
+                let mut v = vec![
+                    400.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 600.0, 0.0, 400.0, 600.0, 0.0,
+                ];
+                v.extend([1e10f32; 12]);
+                e.val = Val::Float(v);
+            }
+            "ORIGIN" => {
+                e.dims = vec![3, 2];
+                e.val = Val::Float(vec![1.5, -2.0, 40.0, 1.5, -2.0, 40.0]);
+            }
+            "CHANNEL" => {
+                e.dims = vec![6, 2];
+                e.val = Val::Int((1..=6).chain(1..=6).collect());
+            }
+            _ => {}
+        }
+    }
+    let two = C3d::from_bytes(&spec.build_with(&entries)).unwrap();
+    let s2 = two.force_plate_series(&PlateOptions::default()).unwrap();
+    let s1 = C3d::from_bytes(&spec.build())
+        .unwrap()
+        .force_plate_series(&PlateOptions::default())
+        .unwrap();
+    assert_eq!(s2.len(), s1.len());
+    assert!(matches!(
+        s2.plates[1].plate,
+        Err(PlateStatus::InvalidGeometry { .. })
+    ));
+    for k in 0..s1.len() {
+        assert_eq!(s2.sample(k, 0), s1.sample(k, 0));
+        assert!(s2.sample(k, 1).is_none());
+        assert_eq!(s2.combined[k], s1.combined[k]);
+    }
+    let unusable: Vec<String> = s2
+        .warnings
+        .iter()
+        .filter(|w| w.code() == "plate_unusable")
+        .map(|w| w.to_string())
+        .collect();
+    assert_eq!(unusable.len(), 1, "{unusable:?}");
+    assert!(
+        unusable[0].starts_with("force plate 2: invalid geometry"),
+        "{unusable:?}"
+    );
+    let mut csv = Vec::new();
+    copzmp::io::c3d::write_plate_csv(&s2, &mut csv).unwrap();
+    let text = String::from_utf8(csv).unwrap();
+    let row = text.lines().nth(1).unwrap();
+    assert!(row.contains(",,,,,,,,,,,invalid_geometry,"), "{row}");
 }
 
 /// Random corruption of the header and parameter section (a deterministic xorshift): whatever the
@@ -860,7 +984,7 @@ fn csv_columns_round_trip() {
     for (k, r) in rows.iter().enumerate() {
         assert_eq!(r.len(), header.len(), "row {k}");
         assert_eq!(r[0].parse::<f64>().unwrap(), s.time(k));
-        let sample = s.sample(k, 0);
+        let sample = s.sample(k, 0).unwrap();
         let m = sample.wrench.moment_at(&Point3::origin());
         assert_eq!(
             r[col("fp1.fz")].parse::<f64>().unwrap(),
@@ -886,5 +1010,182 @@ fn csv_columns_round_trip() {
         statuses.into_iter().collect::<Vec<_>>(),
         ["no_contact", "ok"],
         "the synthetic file has unloaded then loaded samples"
+    );
+}
+
+/// A type-2 file (integer storage) whose lab normal force is `rest` N for the first 8 of its 24
+/// samples and `load` N after (plate z down: plate Fz = −lab Fz; channel 3 is −2 N per count).
+fn sign_file(rest: f64, load: f64) -> Vec<u8> {
+    let mut spec = Spec::new(Processor::Intel, false, 2);
+    let count = |lab: f64| 2048 + (lab / 2.0).round() as i16; // plate Fz = (raw − 2048) · (−2)
+    for k in 0..spec.frames * spec.samples_per_frame {
+        spec.raw[k * spec.channels + 2] = count(if k < 8 { rest } else { load });
+    }
+    spec.build()
+}
+
+fn series(bytes: &[u8], sign: copzmp::io::c3d::PlateSign) -> copzmp::io::c3d::ForcePlateSeries {
+    let opts = PlateOptions {
+        sign,
+        ..PlateOptions::default()
+    };
+    C3d::from_bytes(bytes)
+        .unwrap()
+        .force_plate_series(&opts)
+        .unwrap()
+}
+
+fn lab_fz(s: &copzmp::io::c3d::ForcePlateSeries, k: usize) -> f64 {
+    s.sample(k, 0).unwrap().wrench.force.z
+}
+
+/// `--plate-sign auto` (docs/formats.md, "Plate sign"): an unzeroed offset of −200 N at rest on a
+/// plate that stores the reaction does not make it look like a force on the plate; a plate that
+/// stores the force on the plate is flipped, with or without an offset; a plate that is never
+/// loaded, or loaded the whole trial, is read as stored.
+#[test]
+fn plate_sign_auto_is_not_fooled_by_an_unzeroed_offset() {
+    use copzmp::io::c3d::PlateSign;
+    // Reaction, −200 N at rest, 600 N loaded: kept.
+    let file = sign_file(-200.0, 600.0);
+    let s = series(&file, PlateSign::Auto);
+    assert!(!s.plates[0].flipped, "{:?}", s.warnings);
+    assert!(s.warnings.iter().all(|w| w.code() != "plate_sign_flipped"));
+    assert!((lab_fz(&s, 0) + 200.0).abs() < 1e-9 && (lab_fz(&s, 20) - 600.0).abs() < 1e-9);
+    assert!(s.sample(20, 0).unwrap().cop.is_ok() && s.sample(0, 0).unwrap().cop.is_err());
+    // The same file forced: reaction is identical, action is the exact negation.
+    let r = series(&file, PlateSign::Reaction);
+    let a = series(&file, PlateSign::Action);
+    for k in 0..s.len() {
+        assert_eq!(s.sample(k, 0), r.sample(k, 0));
+        assert_eq!(
+            a.sample(k, 0).unwrap().wrench.force,
+            -r.sample(k, 0).unwrap().wrench.force
+        );
+    }
+    // Force on the plate (−600 N loaded), zeroed or with +200 N at rest: flipped, with a warning.
+    for rest in [0.0, 200.0] {
+        let s = series(&sign_file(rest, -600.0), PlateSign::Auto);
+        assert!(s.plates[0].flipped, "rest {rest}");
+        assert!(s.warnings.iter().any(|w| w.code() == "plate_sign_flipped"));
+        assert!((lab_fz(&s, 20) - 600.0).abs() < 1e-9);
+        assert!(s.sample(20, 0).unwrap().cop.is_ok());
+    }
+    // Never loaded, −200 N offset: not flipped (flipping would invent a 200 N contact).
+    let s = series(&sign_file(-200.0, -200.0), PlateSign::Auto);
+    assert!(!s.plates[0].flipped);
+    assert!((0..s.len()).all(|k| s.sample(k, 0).unwrap().cop.is_err()));
+    assert!(s
+        .warnings
+        .iter()
+        .any(|w| w.code() == "plate_sign_undecided"));
+    // Loaded the whole trial at −800 N: cannot be told from an offset; read as stored, warned.
+    let s = series(&sign_file(-800.0, -800.0), PlateSign::Auto);
+    assert!(!s.plates[0].flipped);
+    assert!(s
+        .warnings
+        .iter()
+        .any(|w| w.code() == "plate_sign_undecided"));
+}
+
+/// Without `POINT:UNITS` a plate 400 × 600 units across is in mm (warned); `LengthUnit::Fixed`
+/// forces the unit; with `POINT:UNITS` nothing is inferred.
+#[test]
+fn length_unit_is_inferred_from_the_plate_size_when_absent() {
+    use copzmp::io::c3d::LengthUnit;
+    let spec = Spec::new(Processor::Intel, true, 2);
+    let mut entries = spec.entries();
+    entries.retain(|e| !(e.group == 1 && e.name == "UNITS"));
+    let f = C3d::from_bytes(&spec.build_with(&entries)).unwrap();
+    let set = f.force_plates(&PlateOptions::default()).unwrap();
+    assert_eq!(set.length_unit, 1e-3);
+    assert!(set
+        .warnings
+        .iter()
+        .any(|w| w.code() == "length_unit_inferred"));
+    let centre = set.plates[0].usable().unwrap().surface.point;
+    assert!(
+        (centre - Point3::new(0.2, 0.3, 0.0)).norm() < 1e-12,
+        "{centre:?}"
+    );
+    let forced = PlateOptions {
+        length_unit: LengthUnit::Fixed(1.0),
+        ..PlateOptions::default()
+    };
+    let set = f.force_plates(&forced).unwrap();
+    assert_eq!(set.length_unit, 1.0);
+    assert!(set
+        .warnings
+        .iter()
+        .all(|w| w.code() != "length_unit_inferred"));
+    let with_units = C3d::from_bytes(&spec.build()).unwrap();
+    let set = with_units.force_plates(&PlateOptions::default()).unwrap();
+    assert!(set
+        .warnings
+        .iter()
+        .all(|w| w.code() != "length_unit_inferred"));
+    assert_eq!(set.length_unit, 1e-3);
+}
+
+/// `FORCE_PLATFORM:FPCOPPOLY` moves the type-3 CoP by the Kistler polynomial (checked against
+/// the formula on the uncorrected CoP); `cop_polynomial: false` skips it; force unchanged.
+#[test]
+fn type3_fpcoppoly_is_applied_and_can_be_skipped() {
+    let spec = Spec::new(Processor::Intel, true, 3);
+    let mut entries = spec.entries();
+    let poly: Vec<f32> = vec![
+        0.0, 0.0, 2e-6, 0.0, 0.0, 0.01, 0.0, 0.0, -1e-6, 0.0, 0.0, 0.02,
+    ];
+    entries.push(Entry {
+        group: 3,
+        name: "FPCOPPOLY",
+        dims: vec![12, 1],
+        val: Val::Float(poly.clone()),
+    });
+    let f = C3d::from_bytes(&spec.build_with(&entries)).unwrap();
+    let with = f.force_plate_series(&PlateOptions::default()).unwrap();
+    let without = f
+        .force_plate_series(&PlateOptions {
+            cop_polynomial: false,
+            ..PlateOptions::default()
+        })
+        .unwrap();
+    assert!(with.plates[0].usable().unwrap().cop_polynomial.is_some());
+    let plate = without.plates[0].usable().unwrap();
+    let p: Vec<f64> = poly.iter().map(|&v| v as f64).collect();
+    let (mut checked, mut outside) = (0, 0);
+    for k in 0..with.len() {
+        let (a, b) = (without.sample(k, 0).unwrap(), with.sample(k, 0).unwrap());
+        assert_eq!(a.wrench.force, b.wrench.force);
+        let (Ok(ca), Ok(cb)) = (&a.cop, &b.cop) else {
+            continue;
+        };
+        // Uncorrected CoP in plate axes, mm, relative to the surface centre.
+        let r = plate.lab_from_plate.inverse_transform_point(&ca.point);
+        let (x, y) = (r.x * 1e3, r.y * 1e3);
+        let dx = (p[0] * y.powi(4) + p[1] * y * y + p[2]) * x.powi(3)
+            + (p[3] * y.powi(4) + p[4] * y * y + p[5]) * x;
+        let dy = (p[6] * x.powi(4) + p[7] * x * x + p[8]) * y.powi(3)
+            + (p[9] * x.powi(4) + p[10] * x * x + p[11]) * y;
+        let rb = plate.lab_from_plate.inverse_transform_point(&cb.point);
+        // The polynomial applies on the plate (400 × 600 mm) only.
+        let (ex, ey) = if x.abs() <= 200.0 && y.abs() <= 300.0 {
+            checked += 1;
+            (x - dx, y - dy)
+        } else {
+            outside += 1;
+            (x, y)
+        };
+        assert!(
+            (rb.x * 1e3 - ex).abs() < 1e-9,
+            "k {k}: {} vs {ex}",
+            rb.x * 1e3
+        );
+        assert!((rb.y * 1e3 - ey).abs() < 1e-9);
+        assert!((ca.free_moment - cb.free_moment).abs() < 1e-9 * (1.0 + ca.free_moment.abs()));
+    }
+    assert!(
+        checked >= 3,
+        "{checked} loaded samples on the plate, {outside} outside"
     );
 }

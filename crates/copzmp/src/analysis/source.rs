@@ -228,7 +228,7 @@ fn resample_plate(
         .map(|&t| {
             let k = nearest_plate_sample(t, series.start_time, series.rate, series.len())
                 .ok_or(Status::MissingData)?;
-            let w = series.sample(k, plate).wrench;
+            let w = series.sample(k, plate).ok_or(Status::MissingData)?.wrench;
             if w.is_finite() {
                 Ok(w)
             } else {
@@ -513,7 +513,20 @@ impl Recording {
                         });
                     }
                     // The plate surface is the contact plane.
-                    contact_planes.push(series.sample(0, *plate).surface);
+                    let Some(first) = series.sample(0, *plate) else {
+                        let status = series.plates[*plate].plate.clone().err();
+                        return Err(AnalysisError::C3d {
+                            file: file.display().to_string(),
+                            source: C3dError::NoUsablePlate {
+                                reasons: format!(
+                                    "force plate {} (`contact[{i}].sensor.plate`): {}",
+                                    plate + 1,
+                                    status.map(|s| s.to_string()).unwrap_or_default()
+                                ),
+                            },
+                        });
+                    };
+                    contact_planes.push(first.surface);
                     contacts.push(ContactSource::ForcePlate {
                         plate: index, // file index for now; resampled below
                         wrenches: Vec::new(),

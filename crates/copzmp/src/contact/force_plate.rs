@@ -131,6 +131,12 @@ pub struct ForcePlate {
     pub lab_from_plate: Pose,
     /// The working surface, lab frame, m, normal `−z_plate` (toward the subject).
     pub surface: Plane,
+    /// Type 3: the Kistler COP correction polynomial (`FORCE_PLATFORM:FPCOPPOLY`, 12
+    /// coefficients), see [`ForcePlate::with_cop_polynomial`].
+    pub cop_polynomial: Option<[f64; 12]>,
+    /// Half the edge lengths `(|c1 − c2|, |c1 − c4|) / 2`, file units (where the polynomial
+    /// applies).
+    half_size: (f64, f64),
     /// Surface centre in file units (the reference point of the moments before conversion).
     centre: Point3,
     /// Rotation matrix of `lab_from_plate` (kept as a matrix for the per-sample products).
@@ -205,6 +211,7 @@ impl ForcePlate {
         }
         let x = corners[0] - corners[1];
         let y0 = corners[0] - corners[3];
+        let half_size = (x.norm() / 2.0, y0.norm() / 2.0);
         let z = x.cross(&y0);
         let cross_norm = z.norm();
         let scale = x.norm() * y0.norm();
@@ -231,9 +238,59 @@ impl ForcePlate {
                 point: centre_m,
                 normal: UnitVec3::new_unchecked(-z),
             },
+            cop_polynomial: None,
+            half_size,
             centre,
             lab_from_plate_r: r,
         })
+    }
+
+    /// The plate with the type-3 COP correction polynomial `p` (`FORCE_PLATFORM:FPCOPPOLY`, file
+    /// units). With the CoP `(x, y)` of the Kistler formulas (plate axes, relative to the surface
+    /// centre) the corrected CoP is `(x − Δx, y − Δy)` with (Kistler, *Multicomponent force plate
+    /// for biomechanics*, COP correction; as ezc3d applies it)
+    /// `Δx = (p₁y⁴ + p₂y² + p₃)x³ + (p₄y⁴ + p₅y² + p₆)x` and
+    /// `Δy = (p₇x⁴ + p₈x² + p₉)y³ + (p₁₀x⁴ + p₁₁x² + p₁₂)y`. The force and the free moment about
+    /// the CoP are unchanged; the moment about the centre is that of the force at the corrected
+    /// CoP. Applied only where the uncorrected CoP lies on the plate (the polynomial is a fit over
+    /// the surface; an unloaded plate's CoP is noise far outside it). Other types ignore it.
+    ///
+    /// ```
+    /// use copzmp::contact::force_plate::{ForcePlate, PlateKind};
+    /// use copzmp::spatial::{Point3, Vec3};
+    /// let c = [Point3::new(200.0, -300.0, 0.0), Point3::new(-200.0, -300.0, 0.0),
+    ///          Point3::new(-200.0, 300.0, 0.0), Point3::new(200.0, 300.0, 0.0)];
+    /// let plain = ForcePlate::new(PlateKind::Type3, c, Vec3::new(120.0, 200.0, -50.0), 1e-3).unwrap();
+    /// let mut p = [0.0; 12];
+    /// p[5] = 0.01; // Δx = 0.01 x: the CoP moves 1 % toward the centre along x
+    /// let corrected = plain.with_cop_polynomial(p);
+    /// let ch = [0.0, 0.0, 0.0, 0.0, -300.0, -100.0, -100.0, -100.0];
+    /// let (a, b) = (plain.sample(&ch, 10.0).unwrap(), corrected.sample(&ch, 10.0).unwrap());
+    /// let (ca, cb) = (a.cop.unwrap().point, b.cop.unwrap().point);
+    /// assert!((cb.x - 0.99 * ca.x).abs() < 1e-12 && (cb.y - ca.y).abs() < 1e-12);
+    /// ```
+    pub fn with_cop_polynomial(mut self, p: [f64; 12]) -> Self {
+        self.cop_polynomial = Some(p);
+        self
+    }
+
+    /// The COP correction of [`ForcePlate::with_cop_polynomial`] on the moment about the centre.
+    fn corrected_moment(&self, f: Vec3, m: Vec3, p: &[f64; 12]) -> Vec3 {
+        if f.z == 0.0 {
+            return m;
+        }
+        let (x, y) = (-m.y / f.z, m.x / f.z);
+        if !(x.abs() <= self.half_size.0 && y.abs() <= self.half_size.1) {
+            return m;
+        }
+        let (x2, y2) = (x * x, y * y);
+        let dx =
+            (p[0] * y2 * y2 + p[1] * y2 + p[2]) * x2 * x + (p[3] * y2 * y2 + p[4] * y2 + p[5]) * x;
+        let dy = (p[6] * x2 * x2 + p[7] * x2 + p[8]) * y2 * y
+            + (p[9] * x2 * x2 + p[10] * x2 + p[11]) * y;
+        let (xc, yc) = (x - dx, y - dy);
+        let tz = m.z - (x * f.y - y * f.x);
+        Vec3::new(yc * f.z, -xc * f.z, tz + xc * f.y - yc * f.x)
     }
 
     /// Number of analog channels the plate reads.
@@ -270,7 +327,12 @@ impl ForcePlate {
                 (f, m_o + f.cross(&self.origin))
             }
             PlateKind::Type3 => {
-                self.kistler(&[ch[0], ch[1], ch[2], ch[3], ch[4], ch[5], ch[6], ch[7]])
+                let (f, m) =
+                    self.kistler(&[ch[0], ch[1], ch[2], ch[3], ch[4], ch[5], ch[6], ch[7]]);
+                match &self.cop_polynomial {
+                    Some(p) => (f, self.corrected_moment(f, m, p)),
+                    None => (f, m),
+                }
             }
             PlateKind::Type7 { calibration } => {
                 let raw = nalgebra::SVector::<f64, 8>::from_column_slice(&ch[..8]);

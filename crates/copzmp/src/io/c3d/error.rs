@@ -93,6 +93,20 @@ pub enum C3dError {
         /// Why it is rejected.
         reason: String,
     },
+    /// The file contradicts itself and no reading fits its data.
+    #[error("the file contradicts itself: {what}: {reason}")]
+    Inconsistent {
+        /// What disagrees.
+        what: &'static str,
+        /// The values and why none fits.
+        reason: String,
+    },
+    /// Plates are declared but none can be computed (each plate's reason is listed).
+    #[error("no force plate can be computed: {reasons}")]
+    NoUsablePlate {
+        /// `force plate i: reason` for each declared plate, `; `-separated.
+        reasons: String,
+    },
     /// A force plate type this reader does not compute.
     #[error("force plate {plate}: unsupported plate type {plate_type}")]
     UnsupportedPlateType {

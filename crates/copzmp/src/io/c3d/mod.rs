@@ -21,13 +21,19 @@
 
 mod bytes;
 mod error;
+mod layout;
 mod parameters;
 mod plates;
+mod warning;
 
 pub use bytes::{dec_f32, Processor};
 pub use error::C3dError;
 pub use parameters::{Group, Parameter, ParameterValue, Parameters};
-pub use plates::{write_plate_csv, C3dPlate, ForcePlateSeries, PlateOptions};
+pub use plates::{
+    length_unit_of, write_plate_csv, C3dPlate, ForcePlateSeries, LengthUnit, PlateOptions,
+    PlateSet, PlateSign, PlateStatus, MM_INFERENCE_SIZE, SIGN_MIN_SPAN,
+};
+pub use warning::C3dWarning;
 
 use bytes::Bytes;
 
@@ -134,6 +140,8 @@ pub struct C3d {
     pub points: Points,
     /// Analog channels.
     pub analog: Analog,
+    /// What the reader read on despite (see [`C3dWarning`]), in the order found.
+    pub warnings: Vec<C3dWarning>,
 }
 
 fn word(bytes: &Bytes<'_>, proc_: Processor, n: u64) -> Result<u16, C3dError> {
@@ -208,8 +216,19 @@ impl C3d {
             analog_samples_per_frame: word(&bytes, processor, 10)?,
             frame_rate: processor.f32(bytes.arr4(20, "header")?),
         };
-        let parameters = parameters::read_parameters(bytes, pstart, pend, processor)?;
-        Self::read_data(bytes, header, processor, parameters)
+        // Entries are read on past the declared blocks up to the data section when it follows
+        // the parameters; a data section that starts inside the declared blocks ends them.
+        let dstart_header = (header.data_block as u64).saturating_sub(1) * BLOCK;
+        let limit = if header.data_block >= 2 && dstart_header > pstart && dstart_header <= file_len
+        {
+            dstart_header
+        } else {
+            pend
+        };
+        let mut warnings = Vec::new();
+        let parameters =
+            parameters::read_parameters(bytes, pstart, pend, limit, processor, &mut warnings)?;
+        Self::read_data(bytes, header, processor, parameters, warnings)
     }
 
     fn read_data(
@@ -217,6 +236,7 @@ impl C3d {
         header: Header,
         processor: Processor,
         parameters: Parameters,
+        mut warnings: Vec<C3dWarning>,
     ) -> Result<Self, C3dError> {
         let file_len = bytes.len();
         // Data section.
@@ -236,47 +256,11 @@ impl C3d {
                 file_len,
             });
         }
-        let frame_count = if header.last_frame >= header.first_frame {
-            (header.last_frame - header.first_frame) as usize + 1
-        } else {
-            return Err(C3dError::AbsurdCount {
-                what: "header last frame",
-                count: header.last_frame as u64,
-                reason: format!("it is before the first frame {}", header.first_frame),
-            });
-        };
         let is_float = header.scale < 0.0;
         let word_size: u64 = if is_float { 4 } else { 2 };
         let point_count = header.point_count as usize;
         let point_scale = header.scale.abs();
         let per_frame = header.analog_values_per_frame as usize;
-        let channel_count = match parameters.integer("ANALOG", "USED")? {
-            Some(u) => u as u16 as usize,
-            None if per_frame == 0 => 0,
-            None => return Err(C3dError::missing("ANALOG", "USED")),
-        };
-        let samples_per_frame = if channel_count == 0 {
-            0
-        } else if per_frame % channel_count != 0 {
-            return Err(C3dError::AbsurdCount {
-                what: "header analog values per frame",
-                count: per_frame as u64,
-                reason: format!("not a multiple of ANALOG:USED = {channel_count}"),
-            });
-        } else {
-            per_frame / channel_count
-        };
-        let frame_values = (4 * point_count + channel_count * samples_per_frame) as u64;
-        let frame_bytes = frame_values * word_size;
-        let needed = frame_bytes * frame_count as u64; // ≤ 2^16 · 2^20: no overflow
-        if dstart + needed > file_len {
-            return Err(C3dError::Truncated {
-                what: "data section (frames × frame size from the header)",
-                offset: dstart,
-                end: dstart + needed,
-                file_len,
-            });
-        }
         let frame_rate = if header.frame_rate > 0.0 && header.frame_rate.is_finite() {
             header.frame_rate
         } else {
@@ -286,50 +270,97 @@ impl C3d {
                 .filter(|r| *r > 0.0 && r.is_finite())
                 .unwrap_or(0.0)
         };
+        let used = parameters
+            .integer("ANALOG", "USED")?
+            .map(|u| u as u16 as usize);
+        let channel_count = match used {
+            Some(0) if per_frame > 0 => {
+                warnings.push(C3dWarning::AnalogUsedConflict {
+                    used: 0,
+                    values: per_frame,
+                    channels: per_frame,
+                });
+                per_frame
+            }
+            Some(u) => u,
+            None if per_frame == 0 => 0,
+            None => return Err(C3dError::missing("ANALOG", "USED")),
+        };
+        let analog_rate_param = parameters
+            .number("ANALOG", "RATE")?
+            .filter(|r| *r > 0.0 && r.is_finite());
+        let layout = layout::resolve(&layout::Inputs {
+            header: &header,
+            parameters: &parameters,
+            channel_count,
+            frame_rate,
+            analog_rate: analog_rate_param,
+            frame_bytes_without_analog: 4 * point_count as u64 * word_size,
+            word_size,
+            available: file_len - dstart,
+            dstart,
+            file_len,
+        })?;
+        warnings.extend(layout.warnings);
+        let frame_count = layout.frames;
+        let samples_per_frame = layout.samples_per_frame;
+        let frame_values = (4 * point_count + channel_count * samples_per_frame) as u64;
+        let frame_bytes = frame_values * word_size;
+        let needed = frame_bytes * frame_count as u64;
         // Analog scaling, one factor and offset per channel.
-        let (scale, offset) = if channel_count > 0 {
+        let (scale, offset, unsigned) = if channel_count > 0 {
             let gen = parameters.number("ANALOG", "GEN_SCALE")?.unwrap_or(1.0);
-            let scales = parameters
+            let mut scales = parameters
                 .numbers_extended("ANALOG", "SCALE")?
                 .unwrap_or_else(|| vec![1.0; channel_count]);
-            let offsets = parameters
+            let mut offsets = parameters
                 .numbers_extended("ANALOG", "OFFSET")?
                 .unwrap_or_else(|| vec![0.0; channel_count]);
-            if scales.len() < channel_count {
-                return Err(C3dError::bad_param(
-                    "ANALOG",
-                    "SCALE",
-                    format!(
-                        "{} values for ANALOG:USED = {channel_count} channels",
-                        scales.len()
-                    ),
-                ));
+            for (name, values, filled) in
+                [("SCALE", &mut scales, 1.0), ("OFFSET", &mut offsets, 0.0)]
+            {
+                if values.len() < channel_count {
+                    warnings.push(C3dWarning::AnalogScalingShort {
+                        name,
+                        found: values.len(),
+                        channels: channel_count,
+                        first_missing: values.len() + 1,
+                        filled,
+                    });
+                    values.resize(channel_count, filled);
+                }
             }
-            if offsets.len() < channel_count {
-                return Err(C3dError::bad_param(
-                    "ANALOG",
-                    "OFFSET",
-                    format!(
-                        "{} values for ANALOG:USED = {channel_count} channels",
-                        offsets.len()
-                    ),
-                ));
+            if let Some(&example) = offsets[..channel_count].iter().find(|o| o.fract() != 0.0) {
+                warnings.push(C3dWarning::NonIntegerOffset { example });
             }
             let unsigned = parameters
                 .get("ANALOG", "FORMAT")
                 .and_then(|p| p.strings())
                 .and_then(|s| s.first().cloned())
                 .is_some_and(|s| s.eq_ignore_ascii_case("UNSIGNED"));
+            // UNSIGNED offsets stored as negative 16-bit integers are read as unsigned (as BTK):
+            // see docs/formats.md, "UNSIGNED analog offsets" (the unloaded plates of the c3d.org
+            // sample decide it: < 1.2 N read unsigned, ≈ 537 N = 65536 × SCALE read signed).
+            let negative: Vec<f64> = offsets[..channel_count]
+                .iter()
+                .copied()
+                .filter(|o| *o < 0.0)
+                .collect();
+            if unsigned && !negative.is_empty() {
+                warnings.push(C3dWarning::UnsignedNegativeOffsets {
+                    count: negative.len(),
+                    example: negative[0] as i64,
+                });
+            }
             let offset: Vec<f64> = offsets[..channel_count]
                 .iter()
                 .map(|&o| if unsigned { o as i64 as u16 as f64 } else { o })
                 .collect();
             let scale: Vec<f64> = scales[..channel_count].iter().map(|s| s * gen).collect();
-            (scale, (offset, unsigned))
+            (scale, offset, unsigned)
         } else {
-            (Vec::new(), (Vec::new(), false))
+            (Vec::new(), Vec::new(), false)
         };
-        let (offset, unsigned) = offset;
         let sample_count = frame_count * samples_per_frame;
         let mut points = Vec::with_capacity(point_count * frame_count);
         let mut values = Vec::with_capacity(sample_count * channel_count);
@@ -376,14 +407,10 @@ impl C3d {
                 }
             }
         }
-        let analog_rate = parameters
-            .number("ANALOG", "RATE")?
-            .filter(|r| *r > 0.0 && r.is_finite())
-            .unwrap_or(frame_rate * samples_per_frame as f64);
         let analog = Analog {
             channel_count,
             samples_per_frame,
-            rate: analog_rate,
+            rate: layout.analog_rate,
             labels: parameters
                 .strings_extended("ANALOG", "LABELS")
                 .unwrap_or_default(),
@@ -412,6 +439,7 @@ impl C3d {
             frame_rate,
             points,
             analog,
+            warnings,
         })
     }
 

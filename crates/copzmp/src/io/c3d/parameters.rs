@@ -1,7 +1,7 @@
 //! The parameter section: groups and parameters (C3D User Guide, "The parameter section").
 
 use super::bytes::{Bytes, Processor};
-use super::C3dError;
+use super::{C3dError, C3dWarning};
 
 /// The values of a parameter, decoded in the file's number format.
 #[derive(Debug, Clone, PartialEq)]
@@ -217,116 +217,79 @@ impl Parameters {
     }
 }
 
-fn entry_err(entry: &str, offset: u64, reason: impl Into<String>) -> C3dError {
-    C3dError::BadEntry {
-        entry: entry.to_string(),
-        offset,
-        reason: reason.into(),
-    }
+/// The decoded content of one entry (group or parameter).
+enum Content {
+    Group(Group),
+    Parameter(i8, Parameter),
 }
 
-/// Reads the parameter section `[start, end)` (bytes) of `bytes`. Every length is checked against
-/// the section before it is read or allocated.
-pub(crate) fn read_parameters(
-    bytes: Bytes<'_>,
+/// One entry read from `[pos, limit)` of the section: its name, the stored offset to the next
+/// entry (and where it sits), where its own bytes end, and its content (or why it is unreadable).
+struct Entry {
+    name: String,
+    offset_pos: u64,
+    next: i16,
+    /// The content, the end of its value bytes and the end of its description.
+    content: Result<(Content, u64, u64), String>,
+}
+
+/// Reads the entry at `pos`; `Err` when even its name and offset cannot be read (or the name is
+/// not a C3D name: printable ASCII).
+fn read_entry(
+    section: &[u8],
     start: u64,
-    end: u64,
+    limit: u64,
+    pos: u64,
     processor: Processor,
-) -> Result<Parameters, C3dError> {
-    let section = bytes.slice(start, end - start, "parameter section")?;
-    let at = |pos: u64| -> Option<u8> { section.get((pos - start) as usize).copied() };
-    let mut groups = Vec::new();
-    let mut raw_params: Vec<(i8, Parameter)> = Vec::new();
-    let mut pos = start + 4;
-    loop {
-        if pos + 2 > end {
-            break; // the section ends without a terminating entry: accept what was read
-        }
-        let (Some(nchars), Some(id)) = (at(pos), at(pos + 1)) else {
-            break;
-        };
-        let nchars = nchars as i8;
-        let id = id as i8;
-        if nchars == 0 || id == 0 {
-            break;
-        }
-        let name_len = nchars.unsigned_abs() as u64;
-        let name_start = pos + 2;
-        let offset_pos = name_start + name_len;
-        if offset_pos + 2 > end {
-            return Err(entry_err(
-                "?",
-                pos,
-                "name runs past the end of the parameter section",
-            ));
-        }
-        let name_bytes = &section[(name_start - start) as usize..(offset_pos - start) as usize];
-        let name = String::from_utf8_lossy(name_bytes)
-            .trim()
-            .to_ascii_uppercase();
-        let next = processor.i16([
-            section[(offset_pos - start) as usize],
-            section[(offset_pos - start + 1) as usize],
-        ]);
-        if next < 0 {
-            return Err(entry_err(
-                &name,
-                pos,
-                format!("negative offset {next} to the next entry"),
-            ));
-        }
-        let next_pos = if next == 0 {
-            end
-        } else {
-            offset_pos + next as u64
-        };
-        if next_pos > end {
-            return Err(entry_err(
-                &name,
-                pos,
-                format!(
-                    "offset to the next entry points to byte {next_pos}, past the end of the parameter section at {end}"
-                ),
-            ));
-        }
-        // The entry's own bytes are [offset_pos + 2, limit).
-        let limit = if next == 0 { end } else { next_pos };
-        let mut p = offset_pos + 2;
-        let mut take = |n: u64, what: &str| -> Result<&[u8], C3dError> {
-            if p + n > limit {
-                return Err(entry_err(
-                    &name,
-                    pos,
-                    format!(
-                        "{what} ({n} bytes at offset {p}) runs past the entry's end at {limit}"
-                    ),
-                ));
-            }
-            let s = &section[(p - start) as usize..(p + n - start) as usize];
+) -> Result<Entry, String> {
+    let at = |p: u64, n: u64| -> Option<&[u8]> {
+        (p + n <= limit).then(|| &section[(p - start) as usize..(p + n - start) as usize])
+    };
+    let head = at(pos, 2).ok_or("entry header runs past the section")?;
+    let (nchars, id) = (head[0] as i8, head[1] as i8);
+    let name_len = nchars.unsigned_abs() as u64;
+    let offset_pos = pos + 2 + name_len;
+    let name_bytes = at(pos + 2, name_len).ok_or("name runs past the end of the section")?;
+    if !name_bytes
+        .iter()
+        .all(|b| b.is_ascii_graphic() || *b == b' ')
+        || name_bytes.iter().all(|b| *b == b' ')
+    {
+        return Err(format!(
+            "its name is not a C3D name (bytes {:?})",
+            &name_bytes[..name_bytes.len().min(12)]
+        ));
+    }
+    let name = String::from_utf8_lossy(name_bytes)
+        .trim()
+        .to_ascii_uppercase();
+    let ob = at(offset_pos, 2).ok_or("offset to the next entry runs past the section")?;
+    let next = processor.i16([ob[0], ob[1]]);
+    let mut p = offset_pos + 2;
+    let content = (|| -> Result<(Content, u64, u64), String> {
+        let mut data_end = offset_pos + 2;
+        let mut take = |n: u64, what: &str| -> Result<&[u8], String> {
+            let s = at(p, n).ok_or_else(|| {
+                format!("{what} ({n} bytes at offset {p}) runs past the section's end at {limit}")
+            })?;
             p += n;
             Ok(s)
         };
-        if id < 0 {
-            let dlen = take(1, "description length")
-                .map(|s| s[0] as u64)
-                .unwrap_or(0);
-            let description = take(dlen, "description")
-                .map(|s| String::from_utf8_lossy(s).trim().to_string())
-                .unwrap_or_default();
-            groups.push(Group {
+        let content = if id < 0 {
+            let dlen = take(1, "description length")?[0] as u64;
+            let description = String::from_utf8_lossy(take(dlen, "description")?)
+                .trim()
+                .to_string();
+            Content::Group(Group {
                 id: id.unsigned_abs(),
-                name,
+                name: name.clone(),
                 description,
-            });
+            })
         } else {
             let kind = take(1, "data type")?[0] as i8;
             let ndims = take(1, "number of dimensions")?[0] as usize;
             if ndims > 7 {
-                return Err(entry_err(
-                    &name,
-                    pos,
-                    format!("{ndims} dimensions (at most 7)"),
-                ));
+                return Err(format!("{ndims} dimensions (at most 7)"));
             }
             let dims: Vec<usize> = take(ndims as u64, "dimensions")?
                 .iter()
@@ -337,10 +300,11 @@ pub(crate) fn read_parameters(
                 -1 | 1 => 1u64,
                 2 => 2,
                 4 => 4,
-                _ => return Err(entry_err(&name, pos, format!("unknown data type {kind}"))),
+                _ => return Err(format!("unknown data type {kind}")),
             };
             let nbytes = (count as u64).saturating_mul(size);
-            let data = take(nbytes, "data")?; // bounded by the entry before any allocation
+            let data = take(nbytes, "data")?; // bounded by the section before any allocation
+            data_end = offset_pos + 2 + 2 + ndims as u64 + nbytes;
             let value = match kind {
                 -1 => ParameterValue::Char(data.to_vec()),
                 1 => ParameterValue::Byte(data.to_vec()),
@@ -355,28 +319,159 @@ pub(crate) fn read_parameters(
                         .collect(),
                 ),
             };
-            let dlen = take(1, "description length")
-                .map(|s| s[0] as u64)
-                .unwrap_or(0);
-            let description = take(dlen, "description")
-                .map(|s| String::from_utf8_lossy(s).trim().to_string())
-                .unwrap_or_default();
-            raw_params.push((
+            // A description that does not fit is no reason to lose the value.
+            let description = match take(1, "description length") {
+                Ok(d) => {
+                    let dlen = d[0] as u64;
+                    take(dlen, "description")
+                        .map(|s| String::from_utf8_lossy(s).trim().to_string())
+                        .unwrap_or_default()
+                }
+                Err(_) => String::new(),
+            };
+            Content::Parameter(
                 id,
                 Parameter {
                     group: String::new(),
-                    name,
+                    name: name.clone(),
                     dimensions: dims,
                     value,
                     offset: pos,
                     description,
                 },
-            ));
+            )
+        };
+        Ok((content, data_end, p))
+    })();
+    Ok(Entry {
+        name,
+        offset_pos,
+        next,
+        content,
+    })
+}
+
+/// Reads the parameter section starting at byte `start`; the header declares it to end at
+/// `declared_end`, and entries are read on up to `limit` (the data section, when it starts after
+/// the parameters; see `docs/formats.md`, "C3D: tolerant and strict rules"):
+/// - entries past `declared_end` but before `limit` are read, with a warning (BTK does the same);
+/// - an offset to the next entry that points outside `[start, limit)` (negative, past the data) is
+///   replaced by the end of the entry's own bytes, with a warning (byte-swapped offsets of some
+///   MIPS writers);
+/// - an entry whose content cannot be decoded is skipped (warning) when its next offset is valid;
+/// - an entry that cannot be read at all (name not printable ASCII, runs past the section) ends
+///   the section, with a warning.
+///
+/// Every length is checked against the section before it is read or allocated.
+pub(crate) fn read_parameters(
+    bytes: Bytes<'_>,
+    start: u64,
+    declared_end: u64,
+    limit: u64,
+    processor: Processor,
+    warnings: &mut Vec<C3dWarning>,
+) -> Result<Parameters, C3dError> {
+    let section = bytes.slice(start, limit - start, "parameter section")?;
+    let mut groups = Vec::new();
+    let mut raw_params: Vec<(i8, Parameter)> = Vec::new();
+    let mut pos = start + 4;
+    let mut overrun_warned = false;
+    loop {
+        if pos + 2 > limit {
+            break; // the section ends without a terminating entry: accept what was read
         }
-        if next == 0 {
+        let (nchars, id) = (
+            section[(pos - start) as usize],
+            section[(pos - start + 1) as usize],
+        );
+        if nchars == 0 || id == 0 {
             break;
         }
-        pos = next_pos; // strictly increasing: next ≥ 1 and offset_pos > pos
+        let entry = match read_entry(section, start, limit, pos, processor) {
+            Ok(e) => e,
+            Err(reason) => {
+                warnings.push(C3dWarning::ParameterSectionCut {
+                    offset: pos,
+                    reason,
+                });
+                break;
+            }
+        };
+        let stored_next = (entry.next > 0).then(|| entry.offset_pos + entry.next as u64);
+        let next_ok = stored_next.filter(|&n| n <= limit);
+        let natural_end = entry.content.as_ref().ok().map(|(_, _, end)| *end);
+        let entry_end = next_ok.or(natural_end).unwrap_or(pos);
+        if !overrun_warned && entry_end > declared_end {
+            overrun_warned = true;
+            warnings.push(C3dWarning::ParameterSectionOverrun {
+                entry: entry.name.clone(),
+                offset: pos,
+                declared_blocks: (declared_end - start) / super::BLOCK,
+                declared_end,
+                limit,
+            });
+        }
+        let mut keep = |content: Content| match content {
+            Content::Group(g) => groups.push(g),
+            Content::Parameter(id, p) => raw_params.push((id, p)),
+        };
+        match (entry.content, entry.next) {
+            // The last entry (offset 0): keep it if it reads, stop.
+            (content, 0) => {
+                match content {
+                    Ok((c, _, _)) => keep(c),
+                    Err(reason) => warnings.push(C3dWarning::ParameterSectionCut {
+                        offset: pos,
+                        reason,
+                    }),
+                }
+                break;
+            }
+            (Ok((c, data_end, end)), _) => match next_ok {
+                // The value fits before the next entry (a description that overruns it is cut).
+                Some(n) if n >= data_end => {
+                    keep(c);
+                    pos = n; // > pos: offset_pos > pos and next ≥ 1
+                }
+                Some(n) => {
+                    warnings.push(C3dWarning::ParameterEntrySkipped {
+                        entry: entry.name,
+                        offset: pos,
+                        reason: format!(
+                            "its value runs to byte {data_end}, past the next entry at {n}"
+                        ),
+                    });
+                    pos = n;
+                }
+                None => {
+                    keep(c);
+                    warnings.push(C3dWarning::ParameterOffsetRepaired {
+                        entry: entry.name,
+                        offset: pos,
+                        stored: entry.next,
+                        used: end,
+                    });
+                    pos = end; // > pos: the entry holds at least its name and offset
+                }
+            },
+            (Err(reason), _) => match next_ok {
+                Some(n) => {
+                    warnings.push(C3dWarning::ParameterEntrySkipped {
+                        entry: entry.name,
+                        offset: pos,
+                        reason,
+                    });
+                    pos = n; // > pos: offset_pos > pos and next ≥ 1
+                }
+                None => {
+                    warnings.push(C3dWarning::ParameterSectionCut {
+                        offset: pos,
+                        reason: format!("entry {}: {reason}", entry.name),
+                    });
+                    break;
+                }
+            },
+        }
     }
     let parameters = raw_params
         .into_iter()
