@@ -3,15 +3,16 @@
 //! samples").
 //!
 //! The candidates, in order of preference:
+//! - points per frame: the header (word 2), `POINT:USED`;
 //! - frames: the header (`last − first + 1`), `POINT:FRAMES` (16-bit, read unsigned), and
 //!   `TRIAL:ACTUAL_START_FIELD`/`ACTUAL_END_FIELD` (two 16-bit words each, for > 65535 frames);
 //! - analog samples per frame: header word 3 / `ANALOG:USED`, `ANALOG:RATE / POINT:RATE` when
 //!   it is a whole number, header word 10.
 //!
-//! Every pair gives a data-section size `frames × (4 · points + channels · samples) × word`. The
-//! first pair that *fits tightly* — at most the bytes after the data start, and less than one
+//! Every combination gives a data-section size `frames × (4 · points + channels · samples) ×
+//! word`. The first combination that *fits tightly* — at most the bytes after the data start, and less than one
 //! 512-byte block short of them (C3D pads the section to whole blocks) — is read; if none does,
-//! the first pair that fits at all (a file with blocks appended after its data); if none fits,
+//! the first that fits at all (a file with blocks appended after its data); if none fits,
 //! the file is refused with an error naming the values that were tried. Any candidate that
 //! disagrees with the one read is a warning. Numbers are never read with a layout the file's
 //! size contradicts.
@@ -24,7 +25,6 @@ pub(crate) struct Inputs<'a> {
     pub channel_count: usize,
     pub frame_rate: f64,
     pub analog_rate: Option<f64>,
-    pub frame_bytes_without_analog: u64,
     pub word_size: u64,
     pub available: u64,
     pub dstart: u64,
@@ -32,6 +32,7 @@ pub(crate) struct Inputs<'a> {
 }
 
 pub(crate) struct Layout {
+    pub points: usize,
     pub frames: usize,
     pub samples_per_frame: usize,
     pub analog_rate: f64,
@@ -118,31 +119,48 @@ pub(crate) fn resolve(i: &Inputs<'_>) -> Result<Layout, C3dError> {
             });
         }
     }
+    let mut points: Vec<(&'static str, usize)> = vec![("the header", h.point_count as usize)];
+    if let Some(n) = i
+        .parameters
+        .get("POINT", "USED")
+        .and_then(|p| p.integers())
+        .and_then(|v| v.first().map(|&n| n as u16 as usize))
+    {
+        points.push(("POINT:USED", n));
+    }
     // Sources that agree are one candidate (named after the first).
+    dedupe(&mut points);
     dedupe(&mut frames);
     dedupe(&mut spf);
-    let size = |f: usize, s: usize| -> u64 {
-        let frame = i.frame_bytes_without_analog + (ch * s) as u64 * i.word_size;
-        frame * f as u64 // ≤ 2^16 · 2^20 · 2^16: no overflow in u64
+    let mut np = points[0].1;
+    let size_with = |np: usize, f: usize, s: usize| -> u64 {
+        let frame = (4 * np as u64 + (ch * s) as u64) * i.word_size;
+        frame * f as u64 // ≤ 2^18 · 2^16 · 2^16 · 4: no overflow in u64
     };
     let mut tight = None;
     let mut loose = None;
-    for (fi, &(_, f)) in frames.iter().enumerate() {
-        for (si, &(_, s)) in spf.iter().enumerate() {
-            let n = size(f, s);
-            if n <= i.available {
-                if i.available - n < BLOCK && tight.is_none() {
-                    tight = Some((fi, si));
-                }
-                if loose.is_none() {
-                    loose = Some((fi, si));
+    for (pi, &(_, n_p)) in points.iter().enumerate() {
+        for (fi, &(_, f)) in frames.iter().enumerate() {
+            for (si, &(_, s)) in spf.iter().enumerate() {
+                let n = size_with(n_p, f, s);
+                if n <= i.available {
+                    if i.available - n < BLOCK && tight.is_none() {
+                        tight = Some((pi, fi, si));
+                    }
+                    if loose.is_none() {
+                        loose = Some((pi, fi, si));
+                    }
                 }
             }
         }
     }
-    let Some((fi, si)) = tight.or(loose) else {
+    if let Some((pi, _, _)) = tight.or(loose) {
+        np = points[pi].1;
+    }
+    let size = |f: usize, s: usize| size_with(np, f, s);
+    let Some((pi, fi, si)) = tight.or(loose) else {
         let (f, s) = (frames[0].1, spf[0].1);
-        if frames.len() == 1 && spf.len() == 1 {
+        if frames.len() == 1 && spf.len() == 1 && points.len() == 1 {
             return Err(C3dError::Truncated {
                 what: "data section (frames × frame size from the header)",
                 offset: i.dstart,
@@ -187,6 +205,21 @@ pub(crate) fn resolve(i: &Inputs<'_>) -> Result<Layout, C3dError> {
         }
     };
     let mut warnings = Vec::new();
+    if pi > 0 || points.len() > 1 {
+        let (chosen_src, chosen) = points[pi];
+        for &(src, n) in &points {
+            if n != chosen {
+                warnings.push(C3dWarning::PointCountConflict {
+                    header: h.point_count as usize,
+                    parameter: "POINT:USED",
+                    other: if src == "the header" { chosen } else { n },
+                    chosen,
+                    taken_from: chosen_src,
+                    reason: why(size(f, s)),
+                });
+            }
+        }
+    }
     for &(src, n) in &frames {
         if n != f {
             let (header, parameter, other) = if src == "the header" {
@@ -250,6 +283,7 @@ pub(crate) fn resolve(i: &Inputs<'_>) -> Result<Layout, C3dError> {
         }
     };
     Ok(Layout {
+        points: np,
         frames: f,
         samples_per_frame: s,
         analog_rate,

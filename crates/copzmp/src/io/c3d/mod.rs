@@ -258,7 +258,6 @@ impl C3d {
         }
         let is_float = header.scale < 0.0;
         let word_size: u64 = if is_float { 4 } else { 2 };
-        let point_count = header.point_count as usize;
         let point_scale = header.scale.abs();
         let per_frame = header.analog_values_per_frame as usize;
         let frame_rate = if header.frame_rate > 0.0 && header.frame_rate.is_finite() {
@@ -295,7 +294,6 @@ impl C3d {
             channel_count,
             frame_rate,
             analog_rate: analog_rate_param,
-            frame_bytes_without_analog: 4 * point_count as u64 * word_size,
             word_size,
             available: file_len - dstart,
             dstart,
@@ -303,6 +301,7 @@ impl C3d {
         })?;
         warnings.extend(layout.warnings);
         let frame_count = layout.frames;
+        let point_count = layout.points;
         let samples_per_frame = layout.samples_per_frame;
         let frame_values = (4 * point_count + channel_count * samples_per_frame) as u64;
         let frame_bytes = frame_values * word_size;

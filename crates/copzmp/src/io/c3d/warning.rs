@@ -77,6 +77,23 @@ pub enum C3dWarning {
         /// The first non-integral value.
         example: f64,
     },
+    /// The header's points per frame and `POINT:USED` disagree; the count that fits the data
+    /// section was taken.
+    #[error("points per frame: header says {header}, {parameter} says {other}; {chosen} taken (from {taken_from}) because {reason}")]
+    PointCountConflict {
+        /// Header word 2.
+        header: usize,
+        /// `POINT:USED`.
+        parameter: &'static str,
+        /// The value disagreeing with the one taken.
+        other: usize,
+        /// Points per frame read.
+        chosen: usize,
+        /// Where it came from.
+        taken_from: &'static str,
+        /// Why.
+        reason: String,
+    },
     /// Two sources of the frame count disagree; the one that fits the data section was taken.
     #[error("frame count: header says {header} frames, {parameter} says {other}; {chosen} frames taken because {reason}")]
     FrameCountConflict {
@@ -204,6 +221,7 @@ impl C3dWarning {
             C3dWarning::ParameterEntrySkipped { .. } => "parameter_entry_skipped",
             C3dWarning::AnalogScalingShort { .. } => "analog_scaling_short",
             C3dWarning::NonIntegerOffset { .. } => "non_integer_offset",
+            C3dWarning::PointCountConflict { .. } => "point_count_conflict",
             C3dWarning::FrameCountConflict { .. } => "frame_count_conflict",
             C3dWarning::AnalogSamplesConflict { .. } => "analog_samples_conflict",
             C3dWarning::AnalogUsedConflict { .. } => "analog_used_conflict",
