@@ -26,7 +26,8 @@ seed() { # seed TARGET FILE...: copy seed files into the working corpus
   for f in "$@"; do [ -f "$f" ] && cp "$f" "$dir/seed-$(basename "$f")"; done
   return 0
 }
-seed c3d ../shared/data/c3d/*/*.c3d ../shared/data/c3d/*/*.C3D tests/bad_inputs/c3d/*
+seed c3d ../shared/data/c3d/*/*.c3d ../shared/data/c3d/*/*.C3D ../shared/data/c3d-compat/*/*.c3d \
+  ../shared/data/c3d-compat/*/*.C3D tests/bad_inputs/c3d/*
 seed urdf examples/biped/biped.urdf crates/copzmp/tests/data/robots/*.urdf tests/bad_inputs/urdf/*
 seed trial examples/*.toml tests/bad_inputs/trial/*
 seed segments tests/bad_inputs/segments/*

@@ -401,7 +401,7 @@ impl Recording {
         };
         let mut contacts = Vec::with_capacity(trial.contacts.len());
         let mut contact_planes = Vec::with_capacity(trial.contacts.len());
-        let mut c3ds: Vec<(PathBuf, ForcePlateSeries)> = Vec::new();
+        let mut c3ds: Vec<((PathBuf, crate::io::c3d::PlateSign), ForcePlateSeries)> = Vec::new();
         let mut plate_of: Vec<Option<usize>> = Vec::with_capacity(trial.contacts.len());
         let mut pending_surface: Vec<usize> = Vec::new();
         let mut sole_frames = Vec::with_capacity(trial.contacts.len());
@@ -486,8 +486,8 @@ impl Recording {
                         three_axis: *axes == 3,
                     });
                 }
-                SensorSpec::ForcePlate { file, plate } => {
-                    let index = match c3ds.iter().position(|(p, _)| p == file) {
+                SensorSpec::ForcePlate { file, plate, sign } => {
+                    let index = match c3ds.iter().position(|(p, _)| p.0 == *file && p.1 == *sign) {
                         Some(k) => k,
                         None => {
                             let c3d_err = |source| AnalysisError::C3d {
@@ -496,9 +496,12 @@ impl Recording {
                             };
                             let series = C3d::read(file)
                                 .map_err(c3d_err)?
-                                .force_plate_series(&PlateOptions::default())
+                                .force_plate_series(&PlateOptions {
+                                    sign: *sign,
+                                    ..PlateOptions::default()
+                                })
                                 .map_err(c3d_err)?;
-                            c3ds.push((file.clone(), series));
+                            c3ds.push(((file.clone(), *sign), series));
                             c3ds.len() - 1
                         }
                     };

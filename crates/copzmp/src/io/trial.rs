@@ -154,6 +154,9 @@ pub enum SensorSpec {
         file: PathBuf,
         /// 0-based index of the plate in the file (`plate = 1` in the trial is the first).
         plate: usize,
+        /// Which way the file's plate forces point (`plate_sign = "auto" | "reaction" |
+        /// "action"`, default auto: see `docs/formats.md`, "Plate sign").
+        sign: crate::io::c3d::PlateSign,
     },
     /// Load cells at known points of the sole (`contact::load_cells`): 1-axis cells, columns
     /// `<prefix>.f1 … .fN` (N, along the sole normal, the ground pushing on the foot), or 3-axis
@@ -317,6 +320,7 @@ struct RawSensor {
     // Keys of sensor kinds this build does not use yet, accepted so their trials parse.
     cells: Option<toml::Value>,
     plate: Option<toml::Value>,
+    plate_sign: Option<String>,
     axes: Option<u8>,
 }
 
@@ -700,9 +704,19 @@ impl Checker {
                         ))
                     }
                 };
+                let sign = match &s.plate_sign {
+                    None => crate::io::c3d::PlateSign::Auto,
+                    Some(v) => crate::io::c3d::PlateSign::parse(v).ok_or_else(|| {
+                        self.invalid(
+                            key("sensor.plate_sign"),
+                            format!("`{v}`: expected \"auto\", \"reaction\" or \"action\""),
+                        )
+                    })?,
+                };
                 SensorSpec::ForcePlate {
                     file: file(&s)?,
                     plate,
+                    sign,
                 }
             }
             "load_cells" => {
