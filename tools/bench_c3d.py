@@ -16,7 +16,7 @@ the speed-ups, plus the in-process wall-time stages of copzmp from the `c3d_timi
 (read, plates, csv). Build first:
 
     cargo build --release -p copzmp-cli -p copzmp-bench --example c3d_timing
-    python3 tools/bench_c3d.py [--rounds 15]
+    python3 tools/bench_c3d.py [--rounds 15] [--compat]
 """
 import argparse
 import os
@@ -38,12 +38,23 @@ FILES = [
     "sample10/TYPE-3.c3d",
 ]
 
+# Files of ../shared/data/c3d-compat that ezc3d reads with plate data (issue #13).
+COMPAT_FILES = [
+    "sample_02/pc_int.c3d",
+    "sample_15/FP1.C3D",
+    "sample_17/128analogchannels.c3d",
+    "sample_24/MotionMonitorC3D.c3d",
+    "sample_27/kyowadengyo.c3d",
+]
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--rounds", type=int, default=15)
     ap.add_argument("--bin", default=str(ROOT / "target" / "release" / "copzmp"))
     ap.add_argument("--timing", default=str(ROOT / "target" / "release" / "examples" / "c3d_timing"))
+    ap.add_argument("--compat", action="store_true",
+                    help="also the files of ../shared/data/c3d-compat that ezc3d reads with plates")
     args = ap.parse_args()
     import ezc3d  # pip install ezc3d
 
@@ -61,8 +72,11 @@ def main():
     speedups = []
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "out.csv")
-        for rel in FILES:
-            path = str(DATA / rel)
+        files = [(rel, DATA / rel) for rel in FILES]
+        if args.compat:
+            files += [("c3d-compat/" + r, DATA.parent / "c3d-compat" / r) for r in COMPAT_FILES]
+        for rel, path in files:
+            path = str(path)
             t_e, t_c, cpu_e, cpu_c = [], [], [], []
             for _ in range(args.rounds):
                 p0 = time.process_time()
@@ -71,7 +85,7 @@ def main():
                 t1 = time.perf_counter()
                 p1 = time.process_time()
                 r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
-                subprocess.run([args.bin, "c3d", path, "-o", out], check=True)
+                subprocess.run([args.bin, "c3d", path, "-o", out], check=True, stderr=subprocess.DEVNULL)
                 t2 = time.perf_counter()
                 r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 t_e.append(t1 - t0)

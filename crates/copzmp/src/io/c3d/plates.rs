@@ -734,30 +734,24 @@ impl C3d {
                 }
             }
         }
+        // Only usable plates take part in the combined point; one buffer for every sample (no
+        // per-sample allocation).
         let mut combined = Vec::with_capacity(n);
-        let mut loaded = [placeholder; 16];
+        let mut usable: Vec<PlateSample> = Vec::with_capacity(np);
         for k in 0..n {
-            let row = &samples[k * np..(k + 1) * np];
-            let result = if np <= loaded.len() {
-                // Only usable plates take part (placeholders are skipped by the filter).
-                let mut m = 0;
-                for (p, s) in plates.iter().zip(row) {
-                    if p.plate.is_ok() {
-                        loaded[m] = *s;
-                        m += 1;
-                    }
-                }
-                combined_center_of_pressure(&loaded[..m], &options.coplanar, options.threshold)
-            } else {
-                let usable: Vec<PlateSample> = plates
+            usable.clear();
+            usable.extend(
+                plates
                     .iter()
-                    .zip(row)
+                    .zip(&samples[k * np..(k + 1) * np])
                     .filter(|(p, _)| p.plate.is_ok())
-                    .map(|(_, s)| *s)
-                    .collect();
-                combined_center_of_pressure(&usable, &options.coplanar, options.threshold)
-            };
-            combined.push(result);
+                    .map(|(_, s)| *s),
+            );
+            combined.push(combined_center_of_pressure(
+                &usable,
+                &options.coplanar,
+                options.threshold,
+            ));
         }
         Ok(ForcePlateSeries {
             plates,
