@@ -21,7 +21,7 @@ use copzmp::balance::{
     stairs_cop_zmp, virtual_zmp_honda, zero_moment_point, PlaneContact, PseudoCopZmp, TerrainCase,
     Undefined,
 };
-use copzmp::io::c3d::{C3d, PlateOptions};
+use copzmp::io::c3d::{length_unit_of, C3d, LengthUnit, PlateOptions, PlateSign};
 use copzmp::io::motion::Motion;
 use copzmp::io::table::Table;
 use copzmp::io::trial::Trial;
@@ -40,7 +40,7 @@ use pyo3::types::{PyDict, PyList, PyTuple};
 /// value; the others are the library's `Undefined::code()`, `analysis::Status::code()`,
 /// `CombineError::code()` and `ZmpAreaError::code()`, and `no_axis` for a wrench without the
 /// requested axis. The last, `unknown`, stands for a code added to the library after this table.
-pub const STATUS_CODES: [&str; 25] = [
+pub const STATUS_CODES: [&str; 30] = [
     "ok",
     "no_contact",
     "non_finite",
@@ -65,6 +65,11 @@ pub const STATUS_CODES: [&str; 25] = [
     "lp_budget",
     "contact",
     "bad_tolerance",
+    "invalid_geometry",
+    "no_analog_data",
+    "unsupported_type",
+    "bad_calibration",
+    "missing_parameter",
     "unknown",
 ];
 
@@ -1261,18 +1266,39 @@ impl ModelPy {
 /// Every analog sample of every force plate of a C3D file, lab frame, SI. Returns `{time (N,),
 /// force (N, P, 3), moment (N, P, 3) about the plate surface centre, cop (N, P, 3), normal_force
 /// (N, P), free_moment (N, P), cop_status (N, P), combined_cop (N, 3), combined_status (N,),
-/// plate_corners (P, 4, 3), plate_normal (P, 3)}`.
+/// plate_corners (P, 4, 3), plate_normal (P, 3), plate_status [P str: `ok` or the plate's status
+/// code], warnings [{code, message}]}`. A plate that cannot be computed has NaN numbers and its
+/// status code in `cop_status`.
 #[pyfunction]
-#[pyo3(signature = (path, threshold, zero_baseline=false))]
+#[pyo3(signature = (path, threshold, zero_baseline=false, plate_sign="auto", length_unit=None, cop_polynomial=true))]
 fn read_c3d_plates<'py>(
     py: Python<'py>,
     path: std::path::PathBuf,
     threshold: f64,
     zero_baseline: bool,
+    plate_sign: &str,
+    length_unit: Option<&str>,
+    cop_polynomial: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
+    let sign = PlateSign::parse(plate_sign).ok_or_else(|| {
+        PyValueError::new_err(format!(
+            "plate_sign: `{plate_sign}`: expected \"auto\", \"reaction\" or \"action\""
+        ))
+    })?;
+    let length_unit = match length_unit {
+        None => LengthUnit::Auto,
+        Some(u) => LengthUnit::Fixed(length_unit_of(u).ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "length_unit: `{u}`: expected mm, cm, dm, m, in or ft"
+            ))
+        })?),
+    };
     let options = PlateOptions {
         threshold,
         zero_baseline,
+        sign,
+        length_unit,
+        cop_polynomial,
         ..PlateOptions::default()
     };
     let series = py
@@ -1296,7 +1322,15 @@ fn read_c3d_plates<'py>(
         for k in 0..n {
             o.push(cols[0], &[series.time(k)]);
             for p in 0..np {
-                let s = series.sample(k, p);
+                let Some(s) = series.sample(k, p) else {
+                    // A plate that cannot be computed: NaN, its status says why.
+                    for c in &cols[1..6] {
+                        o.nan(*c);
+                    }
+                    let code = series.plates[p].plate.as_ref().err().map(|e| e.code());
+                    o.code(cs, status_index(code.unwrap_or("unknown")));
+                    continue;
+                };
                 o.push(cols[1], &v3(&s.wrench.force));
                 o.push(cols[2], &v3(&s.wrench.moment));
                 match &s.cop {
@@ -1331,11 +1365,17 @@ fn read_c3d_plates<'py>(
             .plates
             .iter()
             .enumerate()
-            .map(|(i, p)| {
-                // Sample 0 of plate i is at index i (sample-major); its surface is the plate's.
-                let s = series.samples.get(i).map(|s| s.surface);
-                let normal = s.map(|s| v3(&s.normal)).unwrap_or([f64::NAN; 3]);
-                (p.plate.corners.iter().flat_map(p3).collect(), normal)
+            .map(|(_, p)| match p.usable() {
+                // Corners in metres (the plate's length unit), normal toward the subject.
+                Some(plate) => (
+                    plate
+                        .corners
+                        .iter()
+                        .flat_map(|c| p3(&Point3::from(c.coords * plate.length_unit)))
+                        .collect(),
+                    v3(&plate.surface.normal),
+                ),
+                None => (vec![f64::NAN; 12], [f64::NAN; 3]),
             })
             .collect();
         (o, plates)
@@ -1368,6 +1408,20 @@ fn read_c3d_plates<'py>(
         corners.into_pyarray(py).reshape([np, 4, 3])?,
     )?;
     d.set_item("plate_normal", normals.into_pyarray(py).reshape([np, 3])?)?;
+    let status: Vec<&str> = series
+        .plates
+        .iter()
+        .map(|p| p.plate.as_ref().err().map(|e| e.code()).unwrap_or("ok"))
+        .collect();
+    d.set_item("plate_status", PyList::new(py, status)?)?;
+    let warnings = PyList::empty(py);
+    for w in &series.warnings {
+        let item = PyDict::new(py);
+        item.set_item("code", w.code())?;
+        item.set_item("message", w.to_string())?;
+        warnings.append(item)?;
+    }
+    d.set_item("warnings", warnings)?;
     d.set_item("rate", series.rate)?;
     Ok(d)
 }
@@ -1412,6 +1466,7 @@ fn analyze_trial<'py>(
             &recording.time,
             &names,
         );
+        summary.set_warnings(recording.warnings.clone());
         let header = copzmp::analysis::output::header(&names);
         let col_names: Vec<String> = header.split(',').map(str::to_owned).collect();
         let mut cols: Vec<Column> = col_names

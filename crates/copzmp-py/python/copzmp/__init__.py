@@ -365,11 +365,29 @@ def _columns(name: str, table) -> Tuple[list, _np.ndarray]:
 
 
 def read_c3d_plates(
-    path, threshold: float = DEFAULT_PLATE_THRESHOLD, zero_baseline: bool = False
+    path,
+    threshold: float = DEFAULT_PLATE_THRESHOLD,
+    zero_baseline: bool = False,
+    plate_sign: str = "auto",
+    length_unit: Optional[str] = None,
+    cop_polynomial: bool = True,
 ) -> Dict[str, Any]:
     """Force plates of a C3D file (lab frame, SI): per analog sample and plate the force, the
-    moment about the surface centre, the CoP (eq. 13), and the combined CoP or pseudo-CoP-ZMP."""
-    return _copzmp.read_c3d_plates(_os.fspath(path), float(threshold), bool(zero_baseline))
+    moment about the surface centre, the CoP (eq. 13), and the combined CoP or pseudo-CoP-ZMP;
+    ``plate_corners`` (m) and ``plate_normal`` per plate; ``plate_status`` (``ok`` or why a plate
+    cannot be computed: its numbers are NaN and ``cop_status`` holds that code); ``warnings``
+    (``[{code, message}]``: what the reader read on despite, docs/formats.md "C3D: tolerant and
+    strict rules"). ``plate_sign``: ``auto`` (detect per plate), ``reaction`` or ``action``;
+    ``length_unit``: force the plate length unit (``mm``, ``m``, …) when ``POINT:UNITS`` is
+    absent or wrong; ``cop_polynomial``: apply the type-3 ``FPCOPPOLY`` correction."""
+    return _copzmp.read_c3d_plates(
+        _os.fspath(path),
+        float(threshold),
+        bool(zero_baseline),
+        str(plate_sign),
+        None if length_unit is None else str(length_unit),
+        bool(cop_polynomial),
+    )
 
 
 def analyze(trial_path, dataframe: Optional[bool] = None, zmp_area: bool = True) -> Tuple[Any, Dict[str, Any]]:

@@ -141,9 +141,16 @@ class Model:
                                 differentiate: str = ...) -> Result:
         """Eqs. (8)–(9) over a motion: time, wrench (N, 6) about point (the CoM)."""
 
-def read_c3d_plates(path: PathLike, threshold: float = ..., zero_baseline: bool = ...) -> Dict[str, Any]:
+def read_c3d_plates(
+    path: PathLike,
+    threshold: float = ...,
+    zero_baseline: bool = ...,
+    plate_sign: str = ...,
+    length_unit: Optional[str] = ...,
+    cop_polynomial: bool = ...,
+) -> Dict[str, Any]:
     """C3D force plates, lab frame, SI: force, moment, CoP (eq. 13) per plate and sample, and the
-    combined CoP or pseudo-CoP-ZMP."""
+    combined CoP or pseudo-CoP-ZMP; plate_status and warnings."""
 
 def analyze(trial_path: PathLike, dataframe: Optional[bool] = ..., zmp_area: bool = ...) -> Tuple[Any, Dict[str, Any]]:
     """A trial's time series (the columns of timeseries.csv) and summary."""

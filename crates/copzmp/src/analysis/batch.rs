@@ -156,6 +156,7 @@ pub fn analyze_recording(
         &recording.time,
         &names,
     );
+    summary.set_warnings(recording.warnings.clone());
     let mut plot = PlotData::new(n, &names);
     let csv_path = out_dir.join("timeseries.csv");
     let step = (n / 100).max(1 << 12);

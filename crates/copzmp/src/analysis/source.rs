@@ -312,6 +312,9 @@ pub struct Recording {
     pub contact_planes: Vec<Plane>,
     /// The model frame of each contact's sole (`contact.link`), when there is a model.
     pub sole_frames: Vec<Option<FrameId>>,
+    /// Warnings of the files read (C3D files read on despite a defect, plates flipped, …), once
+    /// per file; recorded in `summary.json`.
+    pub warnings: Vec<crate::analysis::summary::InputWarning>,
 }
 
 struct Loader<'a> {
@@ -402,6 +405,7 @@ impl Recording {
         let mut contacts = Vec::with_capacity(trial.contacts.len());
         let mut contact_planes = Vec::with_capacity(trial.contacts.len());
         let mut c3ds: Vec<((PathBuf, crate::io::c3d::PlateSign), ForcePlateSeries)> = Vec::new();
+        let mut warnings = Vec::new();
         let mut plate_of: Vec<Option<usize>> = Vec::with_capacity(trial.contacts.len());
         let mut pending_surface: Vec<usize> = Vec::new();
         let mut sole_frames = Vec::with_capacity(trial.contacts.len());
@@ -501,6 +505,13 @@ impl Recording {
                                     ..PlateOptions::default()
                                 })
                                 .map_err(c3d_err)?;
+                            warnings.extend(series.warnings.iter().map(|w| {
+                                crate::analysis::summary::InputWarning {
+                                    file: file.display().to_string(),
+                                    code: w.code().to_string(),
+                                    message: w.to_string(),
+                                }
+                            }));
                             c3ds.push(((file.clone(), *sign), series));
                             c3ds.len() - 1
                         }
@@ -669,6 +680,7 @@ impl Recording {
             body,
             contact_planes,
             sole_frames,
+            warnings,
         })
     }
 

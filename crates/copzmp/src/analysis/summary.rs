@@ -66,6 +66,18 @@ pub struct ContactSummary {
     pub max_normal_force: Option<f64>,
 }
 
+/// A warning of an input file the trial read (e.g. a C3D file read on despite a defect:
+/// `io::c3d::C3dWarning`, docs/formats.md "C3D: tolerant and strict rules").
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InputWarning {
+    /// The file.
+    pub file: String,
+    /// The rule's stable code (e.g. `plate_sign_flipped`).
+    pub code: String,
+    /// What was found and done.
+    pub message: String,
+}
+
 /// The summary written to `summary.json` and printed by the CLI.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -106,6 +118,8 @@ pub struct Summary {
     pub undefined: BTreeMap<String, BTreeMap<String, usize>>,
     /// Per-contact figures.
     pub contacts: Vec<ContactSummary>,
+    /// Warnings of the input files (what their readers read on despite), in reading order.
+    pub warnings: Vec<InputWarning>,
 }
 
 #[derive(Default, Clone, Copy)]
@@ -169,6 +183,7 @@ pub struct SummaryBuilder {
     trial: String,
     description: String,
     trial_file: String,
+    warnings: Vec<InputWarning>,
 }
 
 fn status_index(s: Status) -> usize {
@@ -207,7 +222,20 @@ impl SummaryBuilder {
             trial: trial.to_owned(),
             description: description.to_owned(),
             trial_file: trial_file.to_owned(),
+            warnings: Vec::new(),
         }
+    }
+
+    /// Records the warnings of the input files (see [`Summary::warnings`]).
+    ///
+    /// ```
+    /// use copzmp::analysis::summary::{InputWarning, SummaryBuilder};
+    /// let mut b = SummaryBuilder::new("demo", "", "demo.toml", &[0.0, 1.0], &[]);
+    /// b.set_warnings(vec![InputWarning { file: "walk.c3d".into(), code: "plate_sign_flipped".into(), message: "…".into() }]);
+    /// assert_eq!(b.finish().warnings[0].code, "plate_sign_flipped");
+    /// ```
+    pub fn set_warnings(&mut self, warnings: Vec<InputWarning>) {
+        self.warnings = warnings;
     }
 
     fn sample_seconds(&self, i: usize) -> f64 {
@@ -362,6 +390,7 @@ impl SummaryBuilder {
                     max_normal_force: self.contact_max_force[i],
                 })
                 .collect(),
+            warnings: self.warnings,
         }
     }
 }
