@@ -102,7 +102,7 @@ pub(crate) fn resolve(i: &Inputs<'_>) -> Result<Layout, C3dError> {
         if let Some(r) = i.analog_rate.filter(|_| i.frame_rate > 0.0) {
             let ratio = r / i.frame_rate;
             let n = ratio.round();
-            if (ratio - n).abs() < 1e-6 * ratio.max(1.0) && n >= 1.0 && n <= 65535.0 {
+            if (ratio - n).abs() < 1e-6 * ratio.max(1.0) && (1.0..=65535.0).contains(&n) {
                 spf.push(("ANALOG:RATE / POINT:RATE", n as usize));
             }
         }

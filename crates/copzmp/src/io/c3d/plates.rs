@@ -485,7 +485,7 @@ impl C3d {
             .iter()
             .map(|p| p.coords.amax() * unit)
             .fold(0.0f64, f64::max);
-        if !(extent_m <= 1000.0) {
+        if extent_m.is_nan() || extent_m > 1000.0 {
             return Err(PlateStatus::InvalidGeometry {
                 reason: format!(
                     "corners {:?} are not finite or lie {extent_m:e} m from the lab origin",
