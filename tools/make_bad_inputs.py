@@ -135,9 +135,14 @@ def c3d_cases():
     case("c3d/data_pointer_past_end.c3d", "c3d", "BadPointer", "data section", bytes(b))
     case("c3d/truncated_data.c3d", "c3d", "Truncated", "data section", valid[:data_start + 100])
     # Absurd counts from the header.
+    # Header points 32000, POINT:USED 2: the data section fits 2 (read, warned) ...
     b = bytearray(valid)
     b[2:4] = i16(32000)
-    case("c3d/absurd_point_count.c3d", "c3d", "Truncated", "frames × frame size", bytes(b))
+    case("c3d/absurd_point_count.c3d", "c3d_warning", "PointCountConflict", "2 taken", bytes(b))
+    # ... and without POINT:USED nothing fits.
+    bb = bytearray(c3d([e for e in entries() if not (e[0] == 1 and e[1] == "USED")]))
+    bb[2:4] = i16(32000)
+    case("c3d/absurd_point_count_alone.c3d", "c3d", "Truncated", "frames × frame size", bytes(bb))
     b = bytearray(valid)
     b[8:10] = struct.pack("<H", 65535)
     case("c3d/absurd_frame_count.c3d", "c3d", "Truncated", "frames × frame size", bytes(b))
