@@ -12,7 +12,7 @@
 //! let file = C3d::read("walk.c3d")?;
 //! let series = file.force_plate_series(&PlateOptions::default())?;
 //! for k in 0..series.len() {
-//!     if let Ok(cop) = &series.sample(k, 0).cop {
+//!     if let Some(Ok(cop)) = series.sample(k, 0).map(|s| &s.cop) {
 //!         println!("{} {:?}", series.time(k), cop.point);
 //!     }
 //! }
