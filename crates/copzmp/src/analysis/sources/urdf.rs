@@ -76,7 +76,7 @@ impl BodySource for UrdfBody {
         for (sensor, source) in frames.sensors.iter_mut().zip(frames.contacts) {
             *sensor = source.sensor_motion(&kin);
         }
-        let gi = centroidal::gravito_inertial_wrench(&kin, self.gravity); // eqs. (8)–(9)
+        let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, self.gravity); // eqs. (8)–(9)
         if gi.is_finite() {
             Ok(gi)
         } else {
