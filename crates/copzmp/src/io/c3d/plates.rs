@@ -729,7 +729,7 @@ impl C3d {
                 p.flipped = true;
                 for k in 0..n {
                     let s = &mut samples[k * np + i];
-                    s.wrench = s.wrench.neg();
+                    s.wrench = -s.wrench;
                     s.cop = center_of_pressure(&s.wrench, &s.surface, options.threshold);
                 }
             }
