@@ -48,7 +48,8 @@ pub(crate) fn analyze_trial<'py>(
             &recording.time,
             &names,
         )
-        .with_origin(recording.start_stamp_ns, &recording.warnings);
+        .with_origin(recording.start_stamp_ns);
+        summary.set_warnings(recording.warnings.clone());
         let header = copzmp::analysis::output::header(&names);
         let col_names: Vec<String> = header.split(',').map(str::to_owned).collect();
         let mut cols: Vec<Column> = col_names

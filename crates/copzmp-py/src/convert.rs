@@ -13,7 +13,7 @@ use pyo3::types::PyDict;
 /// value; the others are the library's `Undefined::code()`, `analysis::Status::code()`,
 /// `CombineError::code()` and `ZmpAreaError::code()`, and `no_axis` for a wrench without the
 /// requested axis. The last, `unknown`, stands for a code added to the library after this table.
-pub(crate) const STATUS_CODES: [&str; 25] = [
+pub(crate) const STATUS_CODES: [&str; 30] = [
     "ok",
     "no_contact",
     "non_finite",
@@ -38,6 +38,11 @@ pub(crate) const STATUS_CODES: [&str; 25] = [
     "lp_budget",
     "contact",
     "bad_tolerance",
+    "invalid_geometry",
+    "no_analog_data",
+    "unsupported_type",
+    "bad_calibration",
+    "missing_parameter",
     "unknown",
 ];
 

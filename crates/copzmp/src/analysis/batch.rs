@@ -165,7 +165,8 @@ pub fn analyze_recording(
         &recording.time,
         &names,
     )
-    .with_origin(recording.start_stamp_ns, &recording.warnings);
+    .with_origin(recording.start_stamp_ns);
+    summary.set_warnings(recording.warnings.clone());
     let footprints: Vec<Vec<[f64; 2]>> =
         trial.contacts.iter().map(|c| c.footprint.clone()).collect();
     let mut plot = options

@@ -67,6 +67,18 @@ pub struct ContactSummary {
     pub max_normal_force: Option<f64>,
 }
 
+/// A warning of an input file the trial read (e.g. a C3D file read on despite a defect:
+/// `io::c3d::C3dWarning`, docs/formats.md "C3D: tolerant and strict rules").
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct InputWarning {
+    /// The file.
+    pub file: String,
+    /// The rule's stable code (e.g. `plate_sign_flipped`).
+    pub code: String,
+    /// What was found and done.
+    pub message: String,
+}
+
 /// The summary written to `summary.json` and printed by the CLI.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -111,10 +123,10 @@ pub struct Summary {
     /// stamps); absent otherwise.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub start_stamp_ns: Option<i64>,
-    /// What the readers warned about (e.g. joint names of the bag that the model lacks); absent
-    /// when there is none.
+    /// Warnings of the input files (what their readers read on despite: a C3D defect, joint
+    /// names of a bag that the model lacks), in reading order; absent when there is none.
     #[serde(skip_serializing_if = "Vec::is_empty")]
-    pub warnings: Vec<String>,
+    pub warnings: Vec<InputWarning>,
     /// The unit of each number above, by field name (`time`: every `time`, `start_time` and
     /// `duration`; all SI). The CLI summary and the report convert for reading (mm, degrees).
     pub units: BTreeMap<String, String>,
@@ -198,7 +210,7 @@ pub struct SummaryBuilder {
     description: String,
     trial_file: String,
     start_stamp_ns: Option<i64>,
-    warnings: Vec<String>,
+    warnings: Vec<InputWarning>,
 }
 
 fn status_index(s: Status) -> usize {
@@ -240,6 +252,18 @@ impl SummaryBuilder {
             start_stamp_ns: None,
             warnings: Vec::new(),
         }
+    }
+
+    /// Records the warnings of the input files (see [`Summary::warnings`]).
+    ///
+    /// ```
+    /// use copzmp::analysis::summary::{InputWarning, SummaryBuilder};
+    /// let mut b = SummaryBuilder::new("demo", "", "demo.toml", &[0.0, 1.0], &[]);
+    /// b.set_warnings(vec![InputWarning { file: "walk.c3d".into(), code: "plate_sign_flipped".into(), message: "…".into() }]);
+    /// assert_eq!(b.finish().warnings[0].code, "plate_sign_flipped");
+    /// ```
+    pub fn set_warnings(&mut self, warnings: Vec<InputWarning>) {
+        self.warnings = warnings;
     }
 
     fn sample_seconds(&self, i: usize) -> f64 {
@@ -403,11 +427,10 @@ impl SummaryBuilder {
         }
     }
 
-    /// Records the absolute start (a ROS 2 bag's first stamp, ns) and the readers' warnings,
-    /// written to `summary.json` when present.
-    pub fn with_origin(mut self, start_stamp_ns: Option<i64>, warnings: &[String]) -> Self {
+    /// Records the absolute start (a ROS 2 bag's first stamp, ns), written to `summary.json`
+    /// when present.
+    pub fn with_origin(mut self, start_stamp_ns: Option<i64>) -> Self {
         self.start_stamp_ns = start_stamp_ns;
-        self.warnings = warnings.to_vec();
         self
     }
 }
@@ -444,7 +467,7 @@ impl Summary {
             let _ = writeln!(out, "  time 0 = stamp {ns} ns (ROS 2 bag)");
         }
         for w in &self.warnings {
-            let _ = writeln!(out, "  warning: {w}");
+            let _ = writeln!(out, "  warning [{}] {}: {}", w.code, w.file, w.message);
         }
         let p = &self.phases;
         let _ = writeln!(

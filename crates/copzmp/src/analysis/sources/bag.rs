@@ -7,6 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use super::{AnalysisError, LoadContext};
+use crate::analysis::summary::InputWarning;
 use crate::algorithms::differentiate::Scheme;
 use crate::io::mcap::{
     read_topics, require_covered, wrench_table, Bag, GapLimit, McapReadError, MotionTopics, Series,
@@ -24,8 +25,6 @@ pub(crate) struct BagRead {
     pub start_ns: i64,
     /// Per F/T table key ([`table_key`]): the messages' `header.frame_id`.
     pub frames: Vec<(PathBuf, String)>,
-    /// Warnings of the readers (joint names the model lacks, merged stamps).
-    pub warnings: Vec<String>,
 }
 
 /// The [`LoadContext`] key of an F/T topic's table (no CSV file has this name).
@@ -113,7 +112,6 @@ pub(crate) fn load(cx: &mut LoadContext<'_>) -> Result<(), AnalysisError> {
         motion: Some(motion),
         start_ns: timeline.start_ns,
         frames: Vec::new(),
-        warnings: provenance.warnings,
     };
     let mut add = |bag: &Bag, file: &Path, list: &[(String, String)], cx: &mut LoadContext<'_>| {
         for (topic, prefix) in list {
@@ -131,13 +129,19 @@ pub(crate) fn load(cx: &mut LoadContext<'_>) -> Result<(), AnalysisError> {
         Ok::<(), McapReadError>(())
     };
     add(&bag, motion_file, &in_motion_bag, cx)?;
-    let mut other_warnings = Vec::new();
+    let mut warnings: Vec<(&Path, Vec<String>)> = vec![(motion_file, provenance.warnings)];
     for (file, list) in &files {
         let other = read_topics(file, &requests(list), topics.time)?;
         add(&other, file, list, cx)?;
-        other_warnings.extend(other.warnings);
+        warnings.push((file.as_path(), other.warnings));
     }
-    read.warnings.extend(other_warnings);
+    for (file, list) in warnings {
+        cx.warnings.extend(list.into_iter().map(|message| InputWarning {
+            file: file.display().to_string(),
+            code: "ros2_bag".to_owned(),
+            message,
+        }));
+    }
     cx.bag = Some(read);
     Ok(())
 }

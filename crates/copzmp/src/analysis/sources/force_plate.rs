@@ -6,7 +6,7 @@ use std::path::Path;
 
 use super::{AnalysisError, ContactSource, LoadContext, SampleInputs, TIME_TOLERANCE};
 use crate::analysis::Status;
-use crate::io::c3d::ForcePlateSeries;
+use crate::io::c3d::{C3dError, ForcePlateSeries, PlateSign};
 use crate::spatial::{Plane, Wrench};
 
 /// A force plate, its series kept until [`ContactSource::align`] resamples it.
@@ -29,10 +29,11 @@ impl ForcePlate {
         i: usize,
         file: &Path,
         plate: usize,
+        sign: PlateSign,
         cx: &mut LoadContext<'_>,
     ) -> Result<Self, AnalysisError> {
         let trial_file = cx.trial_file.clone();
-        let series = cx.c3d(file)?;
+        let series = cx.c3d(file, sign)?;
         if plate >= series.plates.len() || series.is_empty() {
             return Err(AnalysisError::NoSuchPlate {
                 file: trial_file,
@@ -42,9 +43,23 @@ impl ForcePlate {
                 plates: series.plates.len(),
             });
         }
+        // A plate the file cannot compute: the trial asked for it, so an error naming it.
+        let Some(first) = series.sample(0, plate) else {
+            let status = series.plates[plate].plate.clone().err();
+            return Err(AnalysisError::C3d {
+                file: file.display().to_string(),
+                source: C3dError::NoUsablePlate {
+                    reasons: format!(
+                        "force plate {} (`contact[{i}].sensor.plate`): {}",
+                        plate + 1,
+                        status.map(|s| s.to_string()).unwrap_or_default()
+                    ),
+                },
+            });
+        };
         Ok(Self {
             plate,
-            surface: series.sample(0, plate).surface,
+            surface: first.surface,
             series: Some(series.clone()),
             wrenches: Vec::new(),
         })
@@ -111,7 +126,7 @@ fn resample_plate(
         .map(|&t| {
             let k = nearest_plate_sample(t, series.start_time, series.rate, series.len())
                 .ok_or(Status::MissingData)?;
-            let w = series.sample(k, plate).wrench;
+            let w = series.sample(k, plate).ok_or(Status::MissingData)?.wrench;
             if w.is_finite() {
                 Ok(w)
             } else {

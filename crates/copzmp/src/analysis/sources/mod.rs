@@ -45,7 +45,7 @@ pub use world_wrench::WorldWrench;
 use super::Status;
 use crate::algorithms::kinematics::Kinematics;
 use crate::contact::ft_sensor::FootMotion;
-use crate::io::c3d::ForcePlateSeries;
+use crate::io::c3d::{ForcePlateSeries, PlateSign};
 use crate::io::motion::Motion;
 use crate::io::table::{Table, TableError};
 use crate::io::trial::{BodySpec, MissingPolicy, SensorSpec, Trial};
@@ -168,9 +168,11 @@ pub struct LoadContext<'a> {
     pub trial_file: String,
     tables: Vec<(PathBuf, Table)>,
     model: Option<(Model, String)>,
-    c3ds: Vec<(PathBuf, ForcePlateSeries)>,
+    c3ds: Vec<((PathBuf, PlateSign), ForcePlateSeries)>,
+    /// Warnings of the files read so far (C3D), once per file.
     /// A ROS 2 bag motion and its F/T tables ([`bag`]).
     bag: Option<bag::BagRead>,
+    pub(crate) warnings: Vec<crate::analysis::summary::InputWarning>,
 }
 
 impl<'a> LoadContext<'a> {
@@ -182,6 +184,7 @@ impl<'a> LoadContext<'a> {
             model,
             c3ds: Vec::new(),
             bag: None,
+            warnings: Vec::new(),
         }
     }
 
@@ -289,9 +292,18 @@ impl<'a> LoadContext<'a> {
         })
     }
 
-    /// The force-plate series of C3D file `path`, read once.
-    pub fn c3d(&mut self, path: &Path) -> Result<&ForcePlateSeries, AnalysisError> {
-        let index = match self.c3ds.iter().position(|(p, _)| p == path) {
+    /// The force-plate series of C3D file `path` with plate sign `sign`, read once; its warnings
+    /// are recorded (for `summary.json`).
+    pub fn c3d(
+        &mut self,
+        path: &Path,
+        sign: PlateSign,
+    ) -> Result<&ForcePlateSeries, AnalysisError> {
+        let index = match self
+            .c3ds
+            .iter()
+            .position(|(p, _)| p.0 == path && p.1 == sign)
+        {
             Some(k) => k,
             None => {
                 let c3d_err = |source| AnalysisError::C3d {
@@ -300,9 +312,21 @@ impl<'a> LoadContext<'a> {
                 };
                 let series = crate::io::c3d::C3d::read(path)
                     .map_err(c3d_err)?
-                    .force_plate_series(&crate::io::c3d::PlateOptions::default())
+                    .force_plate_series(&crate::io::c3d::PlateOptions {
+                        sign,
+                        ..crate::io::c3d::PlateOptions::default()
+                    })
                     .map_err(c3d_err)?;
-                self.c3ds.push((path.to_path_buf(), series));
+                if !self.c3ds.iter().any(|(p, _)| p.0 == path) {
+                    self.warnings.extend(series.warnings.iter().map(|w| {
+                        crate::analysis::summary::InputWarning {
+                            file: path.display().to_string(),
+                            code: w.code().to_string(),
+                            message: w.to_string(),
+                        }
+                    }));
+                }
+                self.c3ds.push(((path.to_path_buf(), sign), series));
                 self.c3ds.len() - 1
             }
         };
@@ -348,7 +372,9 @@ pub fn contact_source(
             cells,
             axes,
         } => Box::new(LoadCells::load(file, prefix, cells, *axes, cx)?),
-        SensorSpec::ForcePlate { file, plate } => Box::new(ForcePlate::load(i, file, *plate, cx)?),
+        SensorSpec::ForcePlate { file, plate, sign } => {
+            Box::new(ForcePlate::load(i, file, *plate, *sign, cx)?)
+        }
         other => {
             return Err(AnalysisError::Unsupported {
                 file: cx.trial_file.clone(),

@@ -31,8 +31,6 @@ pub struct Recording {
     /// With a ROS 2 bag motion: the stamp of time 0, ns (since the epoch for wall-clock
     /// stamps).
     pub start_stamp_ns: Option<i64>,
-    /// What the readers warned about (joint names the model lacks, merged stamps).
-    pub warnings: Vec<String>,
     /// Sample times, s, strictly increasing.
     pub time: Vec<f64>,
     /// The tables read (each file once).
@@ -45,6 +43,9 @@ pub struct Recording {
     pub contact_planes: Vec<Plane>,
     /// The model frame of each contact's sole (`contact.link`), when there is a model.
     pub sole_frames: Vec<Option<FrameId>>,
+    /// Warnings of the files read (C3D files read on despite a defect, plates flipped, joint
+    /// names of a bag that the model lacks, …), once per file; recorded in `summary.json`.
+    pub warnings: Vec<crate::analysis::summary::InputWarning>,
 }
 
 /// Per-sample values of a recording, filled by [`Recording::load_sample`] (allocated once).
@@ -110,10 +111,8 @@ impl Recording {
         }
         let body = body_source(trial.body.as_ref(), &mut cx)?;
         let trial_file = cx.trial_file.clone();
-        let (start_stamp_ns, warnings) = match cx.bag.take() {
-            Some(b) => (Some(b.start_ns), b.warnings),
-            None => (None, Vec::new()),
-        };
+        let start_stamp_ns = cx.bag.take().map(|b| b.start_ns);
+        let warnings = std::mem::take(&mut cx.warnings);
         let tables: Vec<Table> = cx.tables.into_iter().map(|(_, t)| t).collect();
         // The time base: the first CSV file read, else the body's own motion (a segment
         // motion; force plates are resampled at it).
@@ -157,13 +156,13 @@ impl Recording {
         Ok(Self {
             trial: trial.clone(),
             start_stamp_ns,
-            warnings,
             time,
             tables,
             contacts,
             body,
             contact_planes,
             sole_frames,
+            warnings,
         })
     }
 
