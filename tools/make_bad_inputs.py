@@ -202,43 +202,70 @@ def joint(name, parent, child, kind="revolute", extra='<axis xyz="0 1 0"/><limit
 
 
 def urdf_cases():
-    case("urdf/malformed_xml.urdf", "urdf", "Urdf", "malformed_xml.urdf",
+    # Line 1 is the XML declaration, line 2 <robot>, so the first element of `body` is on line 3;
+    # elements are indented by two spaces (column 3). Messages start with `file:line:column`.
+    case("urdf/malformed_xml.urdf", "urdf", "Urdf", "malformed_xml.urdf:3:",
          '<robot name="x"><link name="a">\n<inertial><mass value="1"/>\n</robot')
     case("urdf/empty_robot.urdf", "urdf", "", "empty_robot.urdf", urdf(""))
-    case("urdf/not_xml.urdf", "urdf", "Urdf", "not_xml.urdf", "this is not a robot\n")
-    case("urdf/missing_inertial.urdf", "urdf", "", "thigh",
-         urdf(link("base") + "\n" + '  <link name="thigh"/>' + "\n" + joint("hip", "base", "thigh")))
-    case("urdf/two_parents.urdf", "urdf", "TwoParents", "foot",
+    case("urdf/not_xml.urdf", "urdf", "Urdf", "not_xml.urdf:1:1", "this is not a robot\n")
+    case("urdf/not_a_robot.urdf", "urdf", "Urdf", "not_a_robot.urdf:1:1: cannot read URDF: the root element is <sdf>",
+         '<sdf version="1.6"><model name="m"/></sdf>\n')
+    # Massless moving links load (as in Pinocchio); a robot without any mass does not.
+    case("urdf/no_mass.urdf", "urdf", "NoMass", "total mass is zero",
+         urdf('  <link name="base"/>' + "\n" + '  <link name="thigh"/>' + "\n" + joint("hip", "base", "thigh")))
+    case("urdf/two_parents.urdf", "urdf", "TwoParents", "two_parents.urdf:8:3",
          urdf("\n".join([link("base"), link("a"), link("foot"), joint("j1", "base", "a"),
                          joint("j2", "base", "foot"), joint("j3", "a", "foot")])))
     case("urdf/loop.urdf", "urdf", "", "bad",
          urdf("\n".join([link("a"), link("b"), joint("j1", "a", "b"), joint("j2", "b", "a")])))
-    case("urdf/unknown_joint_type.urdf", "urdf", "", "wobbly",
+    case("urdf/unknown_joint_type.urdf", "urdf", "UnsupportedJoint",
+         "unknown_joint_type.urdf:5:3: joint `j1` has unsupported type `wobbly`",
          urdf("\n".join([link("base"), link("a"), joint("j1", "base", "a", kind="wobbly")])))
-    case("urdf/unknown_link.urdf", "urdf", "UnknownLink", "ghost",
+    case("urdf/planar_joint.urdf", "urdf", "UnsupportedJoint", "planar_joint.urdf:5:3: joint `j1`",
+         urdf("\n".join([link("base"), link("a"), joint("j1", "base", "a", kind="planar")])))
+    case("urdf/unknown_link.urdf", "urdf", "UnknownLink", "unknown_link.urdf:5:3: joint `j1` names an unknown link `ghost`",
          urdf("\n".join([link("base"), link("a"), joint("j1", "base", "ghost")])))
-    case("urdf/nan_mass.urdf", "urdf", "", "a",
+    case("urdf/nan_mass.urdf", "urdf", "NonFinite", "nan_mass.urdf:4:18: link `a`",
          urdf("\n".join([link("base"), link("a", INERTIAL.replace('value="1"', 'value="NaN"')),
                          joint("j1", "base", "a")])))
-    case("urdf/inf_origin.urdf", "urdf", "NonFinite", "j1",
+    case("urdf/inf_origin.urdf", "urdf", "NonFinite", "inf_origin.urdf:5:3: joint `j1`",
          urdf("\n".join([link("base"), link("a"),
                          joint("j1", "base", "a", extra='<origin xyz="0 inf 0"/><axis xyz="0 1 0"/>'
                                '<limit lower="-1" upper="1" effort="1" velocity="1"/>')])))
-    case("urdf/not_positive_definite.urdf", "urdf", "", "a",
+    # Doubtful inertias load with a warning; the strict check refuses them.
+    case("urdf/not_positive_definite.urdf", "urdf_strict", "BadInertia",
+         "not_positive_definite.urdf:4:18: link `a`: inertia",
          urdf("\n".join([link("base"), link("a", INERTIAL.replace('ixx="0.01"', 'ixx="-0.5"')),
                          joint("j1", "base", "a")])))
-    case("urdf/negative_mass.urdf", "urdf", "", "a",
+    case("urdf/triangle_inequality.urdf", "urdf_strict", "BadInertia", "violate the triangle inequality by",
+         urdf("\n".join([link("base"), link("a", INERTIAL.replace('ixx="0.01"', 'ixx="0.05"')),
+                         joint("j1", "base", "a")])))
+    case("urdf/negative_mass.urdf", "urdf", "BadInertia", "negative_mass.urdf:4:18: link `a`: negative mass",
          urdf("\n".join([link("base"), link("a", INERTIAL.replace('value="1"', 'value="-2"')),
                          joint("j1", "base", "a")])))
-    case("urdf/zero_axis.urdf", "urdf", "ZeroAxis", "j1",
+    case("urdf/zero_axis.urdf", "urdf", "ZeroAxis", "zero_axis.urdf:5:3: joint `j1`",
          urdf("\n".join([link("base"), link("a"),
                          joint("j1", "base", "a", extra='<axis xyz="0 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/>')])))
     case("urdf/two_roots.urdf", "urdf", "", "b", urdf("\n".join([link("a"), link("b")])))
-    case("urdf/duplicate_name.urdf", "urdf", "", "a",
+    case("urdf/duplicate_name.urdf", "urdf", "DuplicateName", "duplicate_name.urdf:5:3",
          urdf("\n".join([link("base"), link("a"), link("a"), joint("j1", "base", "a")])))
-    case("urdf/mimic_unknown_leader.urdf", "urdf", "", "nobody",
+    mimic = '<axis xyz="0 1 0"/><mimic joint="{}"/>'
+    case("urdf/mimic_cycle.urdf", "urdf", "BadMimic", "cycle",
+         urdf("\n".join([link("base"), link("a"), link("b"),
+                         joint("j1", "base", "a", extra=mimic.format("j2")),
+                         joint("j2", "a", "b", extra=mimic.format("j1"))])))
+    case("urdf/missing_attribute.urdf", "urdf", "Urdf", "missing_attribute.urdf:4:45: cannot read URDF: link `a` <inertia> has no `izz` attribute",
+         urdf("\n".join([link("base"), link("a", INERTIAL.replace(' izz="0.01"', '')),
+                         joint("j1", "base", "a")])))
+    case("urdf/bad_number.urdf", "urdf", "Urdf", "bad_number.urdf:4:28: cannot read URDF: link `a` <mass>: `value` = \\\"1,5\\\" is not a number",
+         urdf("\n".join([link("base"), link("a", INERTIAL.replace('value="1"', 'value="1,5"')),
+                         joint("j1", "base", "a")])))
+    case("urdf/two_numbers_xyz.urdf", "urdf", "Urdf", "two_numbers_xyz.urdf:5:",
          urdf("\n".join([link("base"), link("a"),
-                         joint("j1", "base", "a", extra='<axis xyz="0 1 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/><mimic joint="nobody"/>')])))
+                         joint("j1", "base", "a", extra='<origin xyz="0 1"/><axis xyz="0 1 0"/>')])))
+    # XML forbids control characters; the message must not print them raw (checked for every case).
+    case("urdf/control_bytes_name.urdf", "urdf", "Urdf", "control_bytes_name.urdf:5:",
+         urdf("\n".join([link("base"), link("a"), joint("j1", "base", "\x1b[31mred")])))
 
 
 # ---------------------------------------------------------------- CSV

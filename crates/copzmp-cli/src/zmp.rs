@@ -43,6 +43,10 @@ pub struct Args {
     /// The robot's root link is fixed to the world (the `base.*` columns are ignored).
     #[arg(long, requires = "model")]
     fixed_base: bool,
+    /// Refuse a URDF whose inertias are physically doubtful (a negative principal moment, the
+    /// triangle inequality broken) instead of loading it with one warning per link.
+    #[arg(long, requires = "model")]
+    strict_inertia: bool,
     /// N: below this normal force the ZMP is undefined (status `no_contact`).
     #[arg(long, value_name = "N", default_value_t = DEFAULT_MIN_NORMAL_FORCE)]
     min_normal_force: f64,
@@ -91,8 +95,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         } else {
             BaseJoint::Floating
         };
-        let model = Model::from_urdf_file_with(urdf, &UrdfOptions::with_base(base))
-            .with_context(|| format!("reading the model {}", urdf.display()))?;
+        let urdf_options = UrdfOptions::with_base(base).strict_inertia(args.strict_inertia);
+        // The error names the file (and line): the context does not repeat it.
+        let model = Model::from_urdf_file_with(urdf, &urdf_options).context("reading the model")?;
+        for warning in model.warnings() {
+            eprintln!("warning: {warning}");
+        }
         let motion =
             Motion::read_csv(&model, &args.motion, scheme).context("reading the motion file")?;
         zmp_series(&model, &motion, &options).context("computing the ZMP")?

@@ -135,6 +135,12 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("model"),
         },
+        "urdf_strict" => {
+            match Model::from_urdf_file_with(path, &UrdfOptions::default().strict_inertia(true)) {
+                Err(x) => Ok(Err(e(x))),
+                Ok(_) => ok("model (strict inertia)"),
+            }
+        }
         "table" => match Table::read_csv(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("table"),

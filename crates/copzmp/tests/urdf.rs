@@ -129,16 +129,27 @@ fn err(text: &str) -> String {
 }
 
 #[test]
-fn missing_inertial_names_link_and_joint() {
-    let e = err(&robot(&[
+fn massless_moving_links_load_as_in_pinocchio() {
+    // A moving link without <inertial> (the human model's virtual foot links, Romeo's fingers),
+    // and one with zero mass: both load; the massless bodies add nothing to the mass.
+    let m = load(&robot(&[
         link("a"),
+        r#"<link name="b"/>"#.into(),
+        r#"<link name="c"><inertial><mass value="0"/><inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial></link>"#.into(),
+        joint("j", "revolute", "a", "b", ""),
+        joint("k", "revolute", "b", "c", ""),
+    ]))
+    .unwrap();
+    assert_eq!(m.joint_count(), 2);
+    assert_eq!(m.total_mass(), 1.5);
+    assert!(m.warnings().is_empty(), "{:?}", m.warnings());
+    // A robot with no mass at all is still refused.
+    let e = err(&robot(&[
+        r#"<link name="a"/>"#.into(),
         r#"<link name="b"/>"#.into(),
         joint("j", "revolute", "a", "b", ""),
     ]));
-    assert!(
-        e.contains("test.urdf") && e.contains("`b`") && e.contains("`j`") && e.contains("inertial"),
-        "{e}"
-    );
+    assert!(e.contains("total mass is zero"), "{e}");
 }
 
 #[test]
@@ -190,7 +201,9 @@ fn unknown_link_and_joint_type() {
         joint("j", "ball", "a", "b", ""),
     ]));
     assert!(
-        e.contains("test.urdf") && e.contains("`j`") && e.contains("unknown type `ball`"),
+        e.contains("test.urdf:1:")
+            && e.contains("`j`")
+            && e.contains("`ball` (not a URDF joint type)"),
         "{e}"
     );
     let e = err(&robot(&[
@@ -227,13 +240,27 @@ fn non_finite_numbers() {
 #[test]
 fn bad_inertia_and_axis_and_mimic() {
     let indefinite = r#"<link name="b"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0.5" ixz="0" iyz="0"/></inertial></link>"#;
-    let e = err(&robot(&[
+    let text = robot(&[
         link("a"),
         indefinite.into(),
         joint("j", "revolute", "a", "b", ""),
-    ]));
+    ]);
+    let warned = load(&text).unwrap();
+    assert_eq!(warned.warnings().len(), 1, "{:?}", warned.warnings());
+    let w = &warned.warnings()[0];
     assert!(
-        e.contains("`b`") && e.contains("positive semi-definite"),
+        w.contains("`b`") && w.contains("positive semi-definite") && w.contains("negative by 4e-1"),
+        "{w}"
+    );
+    let e = Model::from_urdf_str(
+        &text,
+        "test.urdf",
+        &UrdfOptions::default().strict_inertia(true),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        e.contains("test.urdf:1:") && e.contains("`b`") && e.contains("positive semi-definite"),
         "{e}"
     );
     let negative = r#"<link name="b"><inertial><mass value="-1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>"#;
@@ -247,22 +274,57 @@ fn bad_inertia_and_axis_and_mimic() {
         .replace(r#"<axis xyz="0 1 0"/>"#, r#"<axis xyz="0 0 0"/>"#);
     let e = err(&text);
     assert!(e.contains("`j`") && e.contains("zero axis"), "{e}");
-    let e = err(&robot(&[
+    // A mimic of a joint that does not exist (Alex's Psyonic hands): Pinocchio loads it; the joint
+    // keeps its own coordinate, with a warning.
+    let m = load(&robot(&[
         link("a"),
         link("b"),
         joint("j", "revolute", "a", "b", r#"<mimic joint="nobody"/>"#),
-    ]));
-    assert!(e.contains("`j`") && e.contains("`nobody`"), "{e}");
-    let e = err(&robot(&[
+    ]))
+    .unwrap();
+    assert!(m.joints()[0].mimic.is_none());
+    assert!(
+        m.warnings().len() == 1
+            && m.warnings()[0].contains("`j`")
+            && m.warnings()[0].contains("`nobody`"),
+        "{:?}",
+        m.warnings()
+    );
+    // A chain (the Inspire hands of Unitree's G1) is composed: j3 = 3·(2·j1 + 0.1) + 0.2.
+    let m = load(&robot(&[
         link("a"),
         link("b"),
         link("c"),
         link("d"),
         joint("j1", "revolute", "a", "b", ""),
+        joint(
+            "j2",
+            "revolute",
+            "b",
+            "c",
+            r#"<mimic joint="j1" multiplier="2" offset="0.1"/>"#,
+        ),
+        joint(
+            "j3",
+            "revolute",
+            "c",
+            "d",
+            r#"<mimic joint="j2" multiplier="3" offset="0.2"/>"#,
+        ),
+    ]))
+    .unwrap();
+    let j3 = m.joints()[m.joint_id("j3").unwrap().0].mimic.unwrap();
+    assert_eq!(j3.leader, m.joint_id("j1").unwrap());
+    assert!((j3.multiplier - 6.0).abs() < 1e-15 && (j3.offset - 0.5).abs() < 1e-15);
+    // A cycle is refused, naming a joint of it.
+    let e = err(&robot(&[
+        link("a"),
+        link("b"),
+        link("c"),
+        joint("j1", "revolute", "a", "b", r#"<mimic joint="j2"/>"#),
         joint("j2", "revolute", "b", "c", r#"<mimic joint="j1"/>"#),
-        joint("j3", "revolute", "c", "d", r#"<mimic joint="j2"/>"#),
     ]));
-    assert!(e.contains("`j3`") && e.contains("mimic"), "{e}");
+    assert!(e.contains("`j1`") && e.contains("cycle"), "{e}");
 }
 
 #[test]

@@ -370,6 +370,7 @@ impl Recording {
             Some(BodySpec::Urdf {
                 urdf,
                 floating_base,
+                strict_inertia,
                 ..
             }) => {
                 let base = if *floating_base {
@@ -377,8 +378,9 @@ impl Recording {
                 } else {
                     BaseJoint::Fixed
                 };
+                let options = UrdfOptions::with_base(base).strict_inertia(*strict_inertia);
                 Some((
-                    Model::from_urdf_file_with(urdf, &UrdfOptions::with_base(base))?,
+                    Model::from_urdf_file_with(urdf, &options)?,
                     urdf.display().to_string(),
                 ))
             }

@@ -1,4 +1,4 @@
-//! Reading and writing files: CSV tables, C3D, trial files. Every reader names the file, line,
+//! Reading and writing files: CSV tables, C3D, trial files, URDF models. Every reader names the file, line,
 //! column or key of what it rejects, and bounds what it allocates by the size of the input.
 
 pub mod atomic;
@@ -6,3 +6,4 @@ pub mod c3d;
 pub mod motion;
 pub mod table;
 pub mod trial;
+pub mod urdf;

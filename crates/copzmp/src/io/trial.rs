@@ -98,6 +98,9 @@ pub enum BodySpec {
         urdf: PathBuf,
         /// Whether the root link is a floating base.
         floating_base: bool,
+        /// Refuse physically doubtful inertias instead of warning (`model.strict_inertia`,
+        /// default false; [`crate::model::UrdfOptions::strict_inertia`]).
+        strict_inertia: bool,
         /// The motion CSV.
         motion: PathBuf,
     },
@@ -270,6 +273,7 @@ struct RawModel {
     urdf: Option<String>,
     segments: Option<String>,
     floating_base: Option<bool>,
+    strict_inertia: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -556,12 +560,18 @@ impl Checker {
                     (Some(urdf), None) => Ok(Some(BodySpec::Urdf {
                         urdf: self.path("model.urdf", &urdf)?,
                         floating_base: m.floating_base.unwrap_or(true),
+                        strict_inertia: m.strict_inertia.unwrap_or(false),
                         motion,
                     })),
                     (None, Some(segments)) => {
                         if m.floating_base.is_some() {
                             return Err(
                                 self.invalid("model.floating_base", "only for `urdf` models")
+                            );
+                        }
+                        if m.strict_inertia.is_some() {
+                            return Err(
+                                self.invalid("model.strict_inertia", "only for `urdf` models")
                             );
                         }
                         Ok(Some(BodySpec::Segments {
@@ -843,6 +853,7 @@ bias = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
                 urdf,
                 motion,
                 floating_base,
+                ..
             }) => {
                 assert_eq!(urdf, Path::new("dir/biped/biped.urdf"));
                 assert_eq!(motion, Path::new("dir/flat/motion.csv"));

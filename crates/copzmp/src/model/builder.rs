@@ -31,6 +31,9 @@ pub struct ModelBuilder {
     bodies: Vec<Body>,
     joints: Vec<JointInfo>,
     frames: Vec<Frame>,
+    /// Accept inertias with a [`BodyInertia::physical_doubt`] (the reader warned about them).
+    tolerate_doubtful_inertia: bool,
+    warnings: Vec<String>,
 }
 
 impl ModelBuilder {
@@ -61,7 +64,38 @@ impl ModelBuilder {
                 body: BodyId(0),
                 body_from_frame: Pose::identity(),
             }],
+            tolerate_doubtful_inertia: false,
+            warnings: Vec::new(),
         }
+    }
+
+    /// Lets [`ModelBuilder::build`] accept inertias that are finite with `mass ≥ 0` but
+    /// physically doubtful ([`BodyInertia::physical_doubt`]); by default they are refused. A
+    /// reader that tolerates them says so with one [`ModelBuilder::warn`] per link.
+    /// ```
+    /// use copzmp::model::{BaseJoint, BodyInertia, ModelBuilder};
+    /// use copzmp::spatial::Point3;
+    /// let flat = BodyInertia::from_components(1.0, Point3::origin(), [1e-3, 0.0, 0.0, 0.0, 0.0, 0.0]);
+    /// assert!(ModelBuilder::new("m", BaseJoint::Floating, "base", flat).build().is_err());
+    /// let b = ModelBuilder::new("m", BaseJoint::Floating, "base", flat).tolerate_doubtful_inertia(true);
+    /// assert!(b.build().is_ok());
+    /// ```
+    pub fn tolerate_doubtful_inertia(mut self, tolerate: bool) -> Self {
+        self.tolerate_doubtful_inertia = tolerate;
+        self
+    }
+
+    /// Records a warning about the model being built (kept by the model: [`Model::warnings`]).
+    /// ```
+    /// use copzmp::model::{BaseJoint, BodyInertia, ModelBuilder};
+    /// use copzmp::spatial::Point3;
+    /// let i = BodyInertia::from_components(1.0, Point3::origin(), [0.01, 0.01, 0.01, 0.0, 0.0, 0.0]);
+    /// let mut b = ModelBuilder::new("m", BaseJoint::Floating, "base", i);
+    /// b.warn("robot.urdf:3:5: link `base`: something doubtful");
+    /// assert_eq!(b.build().unwrap().warnings().len(), 1);
+    /// ```
+    pub fn warn(&mut self, message: impl Into<String>) {
+        self.warnings.push(message.into());
     }
 
     /// Sets the file name used in error messages.
@@ -390,7 +424,12 @@ impl ModelBuilder {
             }
         }
         for b in &self.bodies {
-            if let Err(what) = b.inertia.check() {
+            let checked = if self.tolerate_doubtful_inertia {
+                b.inertia.check_finite_mass()
+            } else {
+                b.inertia.check()
+            };
+            if let Err(what) = checked {
                 return Err(ModelError::BadInertia {
                     source_name: src.clone(),
                     link: b.name.clone(),
@@ -462,6 +501,7 @@ impl ModelBuilder {
             frames: self.frames,
             total_mass,
             consts,
+            warnings: self.warnings,
         })
     }
 }

@@ -57,14 +57,14 @@ mod joint;
 pub mod sample;
 pub mod segments;
 mod state;
-mod urdf;
+mod urdf_options;
 
 pub use builder::ModelBuilder;
 pub use data::Data;
 pub use inertia::BodyInertia;
 pub use joint::{BaseJoint, JointKind, Mimic};
 pub use state::{BaseMotion, MimicMode, State, StateError};
-pub use urdf::UrdfOptions;
+pub use urdf_options::UrdfOptions;
 
 use crate::spatial::{Pose, Vec3};
 use nalgebra::Matrix3;
@@ -138,16 +138,18 @@ pub enum ModelError {
     },
     /// A joint type this model does not support (planar, spherical, or a floating joint that is
     /// not the joint of the base).
-    #[error("{source_name}: joint `{joint}` has unsupported type `{kind}`")]
+    #[error("{source_name}: joint `{joint}` has unsupported type {kind}")]
     UnsupportedJoint {
         /// File path (or `<string>`).
         source_name: String,
         /// The joint.
         joint: String,
-        /// Its type, and why.
+        /// Its type in backticks, and why (`` `planar` ``, `` `wormhole` (not a URDF joint type) ``).
         kind: String,
     },
-    /// A body moved by a joint has no mass: its `<inertial>` is missing (or has zero mass).
+    /// A body moved by a joint has no mass: its `<inertial>` is missing (or has zero mass). The
+    /// URDF reader no longer refuses this (massless moving links are fine, as in Pinocchio); kept
+    /// for other readers and API stability.
     #[error(
         "{source_name}: link `{link}` (moved by joint `{joint}`) has no <inertial> or zero mass"
     )]
@@ -306,7 +308,8 @@ pub(crate) struct BodyConst {
 }
 
 /// The immutable model: bodies in topological order, moving joints (one coordinate each), named
-/// frames, total mass. Build it from a URDF ([`Model::from_urdf_file`]), programmatically
+/// frames, total mass. Build it from a URDF ([`Model::from_urdf_file`], read by
+/// [`crate::io::urdf`]), programmatically
 /// ([`ModelBuilder`]) or at random for tests ([`sample::random_model`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {
@@ -317,59 +320,10 @@ pub struct Model {
     pub(crate) frames: Vec<Frame>,
     pub(crate) total_mass: f64,
     pub(crate) consts: Vec<BodyConst>,
+    pub(crate) warnings: Vec<String>,
 }
 
 impl Model {
-    /// Loads a URDF file with the default options (floating base).
-    ///
-    /// ```no_run
-    /// let model = copzmp::model::Model::from_urdf_file("robot.urdf").unwrap();
-    /// println!("{} joints", model.joint_names().count());
-    /// ```
-    pub fn from_urdf_file(path: impl AsRef<std::path::Path>) -> Result<Self, ModelError> {
-        urdf::load_file(path.as_ref(), &UrdfOptions::default())
-    }
-
-    /// Loads a URDF file with options (fixed base, …).
-    ///
-    /// ```no_run
-    /// use copzmp::model::{BaseJoint, Model, UrdfOptions};
-    /// let opts = UrdfOptions::with_base(BaseJoint::Fixed);
-    /// let arm = Model::from_urdf_file_with("arm.urdf", &opts).unwrap();
-    /// ```
-    pub fn from_urdf_file_with(
-        path: impl AsRef<std::path::Path>,
-        options: &UrdfOptions,
-    ) -> Result<Self, ModelError> {
-        urdf::load_file(path.as_ref(), options)
-    }
-
-    /// Parses URDF text; `source_name` is used in error messages.
-    ///
-    /// ```
-    /// use copzmp::model::{Model, UrdfOptions};
-    /// let urdf = r#"<robot name="r">
-    ///   <link name="base"><inertial><mass value="2"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>
-    ///   <link name="leg"><inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
-    ///   <link name="sole"/>
-    ///   <joint name="hip" type="revolute"><parent link="base"/><child link="leg"/><axis xyz="0 1 0"/>
-    ///     <limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
-    ///   <joint name="ankle_fixed" type="fixed"><parent link="leg"/><child link="sole"/><origin xyz="0 0 -0.5"/></joint>
-    /// </robot>"#;
-    /// let model = Model::from_urdf_str(urdf, "inline.urdf", &UrdfOptions::default()).unwrap();
-    /// assert_eq!(model.joint_names().collect::<Vec<_>>(), ["hip"]);
-    /// assert_eq!(model.bodies().len(), 2);           // the sole is merged into the leg…
-    /// assert!(model.frame_id("sole").is_ok());        // …but stays a named frame
-    /// assert_eq!(model.total_mass(), 3.0);
-    /// ```
-    pub fn from_urdf_str(
-        text: &str,
-        source_name: &str,
-        options: &UrdfOptions,
-    ) -> Result<Self, ModelError> {
-        urdf::load_str(text, source_name, options)
-    }
-
     /// The model's name (URDF `robot name`).
     /// ```
     /// use copzmp::model::{sample, BaseJoint};
@@ -488,5 +442,16 @@ impl Model {
     /// ```
     pub fn total_mass(&self) -> f64 {
         self.total_mass
+    }
+
+    /// What the reader found doubtful but loaded anyway (one message per link, naming the file,
+    /// line and link, what is wrong and by how much); empty for a clean model. Commands print
+    /// them as warnings.
+    /// ```
+    /// use copzmp::model::{sample, BaseJoint};
+    /// assert!(sample::random_model(1, 4, BaseJoint::Floating).warnings().is_empty());
+    /// ```
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 }
