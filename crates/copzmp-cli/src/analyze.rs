@@ -83,6 +83,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         anyhow::bail!("no trial file (*.toml) in {}", inputs[0].display());
     }
     let single = trials.len() == 1 && !inputs.iter().any(|p| p.is_dir());
+    // One run per output folder at a time: a second run fails here, naming the first.
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating the output folder {}", args.out.display()))?;
+    let _lock = copzmp::io::atomic::OutputLock::acquire(&args.out)?;
     if single {
         let trial = &trials[0];
         let bar = progress_bar();

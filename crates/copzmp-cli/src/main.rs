@@ -1,7 +1,9 @@
 //! `copzmp`: the command-line front of the copzmp library. Argument parsing, progress and
 //! printing only; every computation is in the library.
 //!
-//! Exit codes: 0 success; 2 bad input or usage (the message names the file, line, column or key).
+//! Exit codes: 0 success; 2 bad input or usage (the message names the file, line, column or key);
+//! killed by SIGINT or SIGTERM (status 130, 143) when interrupted, after removing its temporary
+//! files (see `signals`).
 
 use std::process::ExitCode;
 
@@ -9,6 +11,7 @@ use clap::{Parser, Subcommand};
 
 mod analyze;
 mod c3d;
+mod signals;
 mod support;
 mod zmp;
 
@@ -34,6 +37,9 @@ enum Command {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Err(e) = signals::install() {
+        eprintln!("warning: cannot handle SIGINT/SIGTERM ({e}): an interrupted run may leave temporary files");
+    }
     let result = match cli.command {
         Command::Analyze(args) => analyze::run(args),
         Command::Zmp(args) => zmp::run(args),
