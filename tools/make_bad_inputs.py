@@ -291,6 +291,10 @@ def csv_cases():
     case("csv/unterminated_quote.csv", "table", "", "unterminated_quote.csv",
          'time,hip\n0,"0.1\n0.01,0.2\n')
     # Motion files for the one-joint leg model (fixed base).
+    # Issue 19: errors said once (the corpus test renders the whole chain and looks for a clause
+    # said twice): too few samples to differentiate, a file that does not exist.
+    case("csv/motion_no_rows.csv", "motion", "Differentiate", "differentiating", "time,hip\n")
+    case("csv/missing.csv", "table", "Io", "missing.csv", None)
     case("csv/motion_unknown_joint.csv", "motion", "", "knee", "time,hip,knee\n0,0,0\n0.01,0,0\n0.02,0,0\n")
     case("csv/motion_missing_joint.csv", "motion", "", "hip", "time,ankle\n0,0\n0.01,0\n0.02,0\n")
     case("csv/motion_missing_time.csv", "motion", "", "time", "hip\n0\n0.1\n0.2\n")

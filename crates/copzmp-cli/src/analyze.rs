@@ -94,7 +94,15 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             bar.set_length(total as u64);
             bar.set_position(done as u64);
         })
-        .with_context(|| format!("analysing {}", trial.display()))?;
+        .map_err(|e| {
+            // The trial file is named once: by the error when it is about the trial itself.
+            let shown = trial.display().to_string();
+            if e.to_string().contains(&shown) {
+                anyhow::Error::new(e).context("analysing the trial")
+            } else {
+                anyhow::Error::new(e).context(format!("analysing {shown}"))
+            }
+        })?;
         bar.finish_and_clear();
         let mut text = outcome.summary.to_text();
         let _ = writeln!(text, "wrote {}", outcome.out_dir.display());

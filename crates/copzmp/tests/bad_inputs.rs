@@ -119,8 +119,8 @@ fn leg(base: BaseJoint) -> Model {
 
 /// Reads `path` with `parser`; `Ok(what)` if it was accepted, else the error's `{:?}` and message.
 fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, String> {
-    fn e<E: std::fmt::Debug + std::fmt::Display>(e: E) -> (String, String) {
-        (format!("{e:?}"), e.to_string())
+    fn e<E: std::fmt::Debug + std::error::Error>(e: E) -> (String, String) {
+        (format!("{e:?}"), chain(&e))
     }
     let ok = |what: &str| Ok(Ok(what.to_owned()));
     match parser {
@@ -179,6 +179,34 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
         },
         other => Err(format!("unknown parser `{other}` in expected.toml")),
     }
+}
+
+/// The message as the CLI prints it (anyhow's `{:#}`): the error, then each of its sources,
+/// joined by `: ` — nothing removed, so a clause said by two layers shows twice.
+fn chain(e: &dyn std::error::Error) -> String {
+    let mut text = e.to_string();
+    let mut source = e.source();
+    while let Some(s) = source {
+        text.push_str(": ");
+        text.push_str(&s.to_string());
+        source = s.source();
+    }
+    text
+}
+
+/// A clause of `message` (its `: `-separated parts, of at least 8 characters so that short
+/// values like `0` or `` `a` `` may repeat) that appears twice, if any.
+fn repeated_clause(message: &str) -> Option<&str> {
+    let clauses: Vec<&str> = message
+        .split(": ")
+        .map(str::trim)
+        .filter(|c| c.chars().count() >= 8)
+        .collect();
+    clauses
+        .iter()
+        .enumerate()
+        .find(|(i, c)| clauses[..*i].contains(c))
+        .map(|(_, c)| *c)
 }
 
 /// Whether `debug` (a `{:?}` rendering) has `variant` as an enum variant: `Variant {`, `Variant(`
@@ -294,6 +322,16 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                 {
                     failures.push(format!(
                         "{name}: message `{message}` does not name the file"
+                    ));
+                }
+                // Each layer adds its context once (issue 19).
+                if let Some(clause) = repeated_clause(&message) {
+                    failures.push(format!("{name}: message `{message}` says `{clause}` twice"));
+                }
+                // Names from the file are printed escaped: no raw control characters.
+                if message.chars().any(char::is_control) {
+                    failures.push(format!(
+                        "{name}: message {message:?} contains raw control characters"
                     ));
                 }
                 if message.len() < 15 {

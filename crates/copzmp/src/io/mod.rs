@@ -7,3 +7,23 @@ pub mod motion;
 pub mod table;
 pub mod trial;
 pub mod urdf;
+
+/// `text` from an input file as it may be printed in a message: control characters (newlines,
+/// escape sequences a terminal would obey) and backticks (which delimit names in messages)
+/// become `\u{..}` escapes; everything else is kept.
+///
+/// ```
+/// assert_eq!(copzmp::io::escaped("l_foot"), "l_foot");
+/// assert_eq!(copzmp::io::escaped("\u{1b}[31mred`"), "\\u{1b}[31mred\\u{60}");
+/// ```
+pub fn escaped(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if c.is_control() || c == '`' {
+            out.extend(c.escape_unicode());
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}

@@ -91,14 +91,14 @@ pub enum MotionError {
         norm: f64,
     },
     /// Derivatives could not be computed (e.g. too few samples for the scheme).
-    #[error("{file}: differentiating `{column}`: {source}")]
+    #[error("{file}: differentiating `{column}`: {error}")]
     Differentiate {
         /// File name.
         file: String,
         /// The (first) column being differentiated.
         column: String,
-        /// The cause.
-        source: DifferentiateError,
+        /// The cause (in the message, so not repeated as a source: a chain prints it once).
+        error: DifferentiateError,
     },
 }
 
@@ -229,10 +229,10 @@ impl Motion {
     /// ```
     pub fn from_table(model: &Model, table: &Table, scheme: Scheme) -> Result<Self, MotionError> {
         let file = table.file().to_owned();
-        let diff_err = |column: &str, source| MotionError::Differentiate {
+        let diff_err = |column: &str, error| MotionError::Differentiate {
             file: file.clone(),
             column: column.to_owned(),
-            source,
+            error,
         };
         scheme.validate().map_err(|e| diff_err("time", e))?;
         let floating = model.base() == BaseJoint::Floating;

@@ -26,12 +26,12 @@ pub const MAX_TRIAL_FILE_BYTES: u64 = 1 << 20;
 #[non_exhaustive]
 pub enum TrialError {
     /// The file could not be read.
-    #[error("{file}: {source}")]
+    #[error("{file}: {error}")]
     Io {
         /// Trial file.
         file: String,
-        /// The I/O error.
-        source: std::io::Error,
+        /// The I/O error (in the message, so not repeated as a source: a chain prints it once).
+        error: std::io::Error,
     },
     /// The file is larger than [`MAX_TRIAL_FILE_BYTES`].
     #[error("{file}: {bytes} bytes, more than the {max} accepted for a trial file")]
@@ -332,9 +332,9 @@ impl Trial {
     /// Reads and checks a trial file.
     pub fn read(path: &Path) -> Result<Self, TrialError> {
         let file = path.display().to_string();
-        let io = |source| TrialError::Io {
+        let io = |error| TrialError::Io {
             file: file.clone(),
-            source,
+            error,
         };
         let bytes = std::fs::metadata(path).map_err(io)?.len();
         if bytes > MAX_TRIAL_FILE_BYTES {

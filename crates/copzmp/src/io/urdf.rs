@@ -25,12 +25,12 @@
 //! that is not the base's), zero axes, cycles of mimic joints. A mimic joint whose leader does not
 //! exist or does not move keeps its own coordinate, with a warning (Pinocchio loads such files).
 
+use super::escaped;
 use crate::model::{BodyId, BodyInertia, Model, ModelBuilder, ModelError, UrdfOptions};
 use crate::spatial::{Point3, Pose, Vec3};
 use nalgebra::{Translation3, UnitQuaternion};
 use roxmltree::{Document, Node};
 use std::collections::HashMap;
-use std::fmt::Write as _;
 use std::path::Path;
 
 /// Most XML nodes a URDF may have: the largest URDFs of `example-robot-data` have ~40 000; the
@@ -149,20 +149,6 @@ fn xml_error_text(e: &roxmltree::Error) -> String {
     let pos = e.pos();
     let suffix = format!(" at {}:{}", pos.row, pos.col);
     text.strip_suffix(&suffix).unwrap_or(&text).to_owned()
-}
-
-/// `name` as it may be printed: control characters and backticks escaped (names come from the
-/// file; a terminal must not interpret them).
-pub fn escaped(name: &str) -> String {
-    let mut out = String::with_capacity(name.len());
-    for c in name.chars() {
-        if c.is_control() || c == '`' {
-            let _ = write!(out, "{}", c.escape_unicode());
-        } else {
-            out.push(c);
-        }
-    }
-    out
 }
 
 /// Line and column of an element (1-based), as `file:line:column`.

@@ -131,12 +131,12 @@ impl Segment {
 #[non_exhaustive]
 pub enum SegmentError {
     /// The file could not be read.
-    #[error("{file}: {source}")]
+    #[error("{file}: {error}")]
     Io {
         /// File name.
         file: String,
-        /// The I/O error.
-        source: std::io::Error,
+        /// The I/O error (in the message, so not repeated as a source: a chain prints it once).
+        error: std::io::Error,
     },
     /// TOML syntax error or a key of the wrong type, unknown or missing.
     #[error("{file}:{line}:{column}: {message}")]
@@ -262,14 +262,14 @@ pub enum SegmentError {
         norm: f64,
     },
     /// Derivatives could not be computed (e.g. too few samples for the scheme).
-    #[error("{file}: differentiating `{column}`: {source}")]
+    #[error("{file}: differentiating `{column}`: {error}")]
     Differentiate {
         /// File name.
         file: String,
         /// First column of the group being differentiated.
         column: String,
-        /// The cause.
-        source: DifferentiateError,
+        /// The cause (in the message, so not repeated as a source: a chain prints it once).
+        error: DifferentiateError,
     },
     /// A sample with a different number of segment states than the model has segments.
     #[error("{found} segment states for a model of {expected} segments")]
@@ -345,9 +345,9 @@ impl SegmentModel {
     /// Reads `segments.toml`.
     pub fn from_toml_file(path: &Path) -> Result<Self, SegmentError> {
         let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| SegmentError::Io {
+        let text = std::fs::read_to_string(path).map_err(|error| SegmentError::Io {
             file: file.clone(),
-            source,
+            error,
         })?;
         Self::from_toml_str(&file, &text)
     }
@@ -609,10 +609,10 @@ impl SegmentMotion {
         let file = table.file().to_owned();
         scheme
             .validate()
-            .map_err(|source| SegmentError::Differentiate {
+            .map_err(|error| SegmentError::Differentiate {
                 file: file.clone(),
                 column: "time".into(),
-                source,
+                error,
             })?;
         // Columns that look like a segment's pose or derivatives but name no segment.
         for name in table.names() {
@@ -632,10 +632,10 @@ impl SegmentMotion {
         let n = times.len();
         let k = model.segments.len();
         let mut states = vec![SegmentState::at_rest(Point3::origin(), Rotation::identity()); n * k];
-        let differentiate_error = |column: &str, source| SegmentError::Differentiate {
+        let differentiate_error = |column: &str, error| SegmentError::Differentiate {
             file: file.clone(),
             column: column.to_owned(),
-            source,
+            error,
         };
         for (j, seg) in model.segments.iter().enumerate() {
             let name = &seg.name;

@@ -121,7 +121,7 @@ pub enum ZmpAreaError {
     },
     /// The default plane could not be built.
     #[error("default plane: {0}")]
-    Plane(#[from] Undefined),
+    Plane(Undefined),
     /// The result did not fit a polygon.
     #[error(transparent)]
     Polygon(#[from] PolygonError),
@@ -186,6 +186,14 @@ pub struct SupportMargin {
     pub area: ZmpArea,
     /// Margin of the point, m, positive inside.
     pub margin: Margin,
+}
+
+impl From<Undefined> for ZmpAreaError {
+    /// The default plane could not be built (the cause is in the message, not a source, so a
+    /// chain prints it once).
+    fn from(e: Undefined) -> Self {
+        ZmpAreaError::Plane(e)
+    }
 }
 
 /// The default plane of the area, Caron et al.'s and Sardain & Bessonnet's virtual plane: one

@@ -102,28 +102,29 @@ pub enum C3dError {
         plate_type: i64,
     },
     /// A force plate whose geometry or calibration is invalid.
-    #[error("force plate {plate}: {source}")]
+    #[error("force plate {plate}: {error}")]
     Plate {
         /// 1-based plate number.
         plate: usize,
-        /// The problem.
-        source: ForcePlateError,
+        /// The problem (in the message, so not repeated as a source: a chain prints it once).
+        error: ForcePlateError,
     },
 }
 
 impl C3dError {
     pub(crate) fn bad_param(group: &str, name: &str, reason: impl Into<String>) -> Self {
+        // Names come from the file: printed escaped (a broken name is raw bytes).
         C3dError::BadParameter {
-            group: group.to_string(),
-            name: name.to_string(),
+            group: crate::io::escaped(group),
+            name: crate::io::escaped(name),
             reason: reason.into(),
         }
     }
 
     pub(crate) fn missing(group: &str, name: &str) -> Self {
         C3dError::MissingParameter {
-            group: group.to_string(),
-            name: name.to_string(),
+            group: crate::io::escaped(group),
+            name: crate::io::escaped(name),
         }
     }
 }

@@ -219,7 +219,7 @@ impl Parameters {
 
 fn entry_err(entry: &str, offset: u64, reason: impl Into<String>) -> C3dError {
     C3dError::BadEntry {
-        entry: entry.to_string(),
+        entry: crate::io::escaped(entry),
         offset,
         reason: reason.into(),
     }

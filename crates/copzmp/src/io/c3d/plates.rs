@@ -266,12 +266,11 @@ impl C3d {
                 }
                 channels.push(id as usize - 1);
             }
-            let plate = ForcePlate::new(kind, corners4, origin, unit).map_err(|source| {
-                C3dError::Plate {
+            let plate =
+                ForcePlate::new(kind, corners4, origin, unit).map_err(|error| C3dError::Plate {
                     plate: plate_no,
-                    source,
-                }
-            })?;
+                    error,
+                })?;
             plates.push(C3dPlate {
                 plate,
                 channels,
@@ -378,9 +377,9 @@ impl C3d {
                 let sample = p
                     .plate
                     .sample(&buf[..p.channels.len()], options.threshold)
-                    .map_err(|source| C3dError::Plate {
+                    .map_err(|error| C3dError::Plate {
                         plate: i + 1,
-                        source,
+                        error,
                     })?; // unreachable: channel counts match by construction
                 samples.push(sample);
             }
