@@ -233,3 +233,40 @@ fn a_second_run_into_a_folder_in_use_fails_clearly() {
     first.wait().unwrap();
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn zmp_sigterm_removes_its_temporary() {
+    use std::fmt::Write as _;
+    let dir = scratch("zmp");
+    let urdf = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/bad_inputs/recording/data/leg.urdf");
+    let mut motion = String::from("time,hip\n");
+    // Fewer samples than `analyze` needs: `zmp` writes at the end, so only the write is timed.
+    for i in 0..150_000 {
+        let t = i as f64 * 1e-3;
+        let _ = writeln!(motion, "{t},{}", 0.3 * (2.0 * t).sin());
+    }
+    std::fs::write(dir.join("motion.csv"), motion).unwrap();
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_copzmp"))
+        .args(["zmp", "--fixed-base", "--model"])
+        .arg(&urdf)
+        .arg("--motion")
+        .arg(dir.join("motion.csv"))
+        .arg("-o")
+        .arg(out.join("zmp.csv"))
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    assert!(
+        wait_for_temporary(&mut child, &out),
+        "the run ended before its temporary was seen"
+    );
+    signal(&child, "TERM");
+    let status = child.wait().unwrap();
+    assert_eq!(status.signal(), Some(15), "{status:?}");
+    assert_eq!(hidden(&out), Vec::<String>::new());
+    assert!(!out.join("zmp.csv").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
