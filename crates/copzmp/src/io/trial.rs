@@ -329,6 +329,39 @@ struct RawSensor {
 pub const MAX_LOAD_CELLS: usize = 32;
 
 impl Trial {
+    /// Every file the trial reads: the trial file itself, its model and motion (or body) files
+    /// and each contact's sensor file (once each, in that order). A batch run with `skip_done`
+    /// compares their modification times with its outputs'.
+    ///
+    /// ```
+    /// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/flat.toml");
+    /// let trial = copzmp::io::trial::Trial::read(&path).unwrap();
+    /// let files = trial.input_files();
+    /// assert_eq!(files[0], path);
+    /// assert!(files.iter().any(|f| f.ends_with("biped/biped.urdf")));
+    /// ```
+    pub fn input_files(&self) -> Vec<PathBuf> {
+        let mut files = vec![self.path.clone()];
+        match &self.body {
+            Some(BodySpec::Urdf { urdf, motion, .. }) => {
+                files.extend([urdf.clone(), motion.clone()])
+            }
+            Some(BodySpec::Segments { segments, motion }) => {
+                files.extend([segments.clone(), motion.clone()])
+            }
+            Some(BodySpec::CenterOfMass { file, .. }) => files.push(file.clone()),
+            None => {}
+        }
+        for c in &self.contacts {
+            if let Some(f) = c.sensor.file() {
+                if !files.iter().any(|g| g == f) {
+                    files.push(f.to_path_buf());
+                }
+            }
+        }
+        files
+    }
+
     /// Reads and checks a trial file.
     pub fn read(path: &Path) -> Result<Self, TrialError> {
         let file = path.display().to_string();
