@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 use std::io::Write as _;
 
 use anyhow::Context;
-use copzmp::analysis::batch::{analyze_batch, expand_inputs};
+use copzmp::analysis::batch::{analyze_batch_with, expand_inputs, BatchOptions};
 use copzmp::analysis::{analyze_trial, AnalysisOptions};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -41,6 +41,10 @@ pub struct Args {
     /// extra pass).
     #[arg(long)]
     pub timings: bool,
+    /// Several trials: do not recompute a trial whose outputs are complete and newer than every
+    /// file it reads (status `up_to_date` in summaries.csv).
+    #[arg(long)]
+    pub skip_done: bool,
 }
 
 /// The bundled example trial: next to the source tree of this executable, else in the current
@@ -104,6 +108,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             }
         })?;
         bar.finish_and_clear();
+        for w in &outcome.warnings {
+            eprintln!("warning: {w}");
+        }
         let mut text = outcome.summary.to_text();
         let _ = writeln!(text, "wrote {}", outcome.out_dir.display());
         for f in &outcome.files {
@@ -130,14 +137,25 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let bar = progress_bar();
     bar.set_length(trials.len() as u64);
-    let results = analyze_batch(&trials, &args.out, options, &|path, r| {
+    // SIGINT/SIGTERM: no new trial starts, the running ones finish, summaries.csv is written.
+    crate::signals::defer_first_signal();
+    let batch = BatchOptions::default().skip_done(args.skip_done);
+    let results = analyze_batch_with(&trials, &args.out, options, batch, &|path, r| {
         bar.inc(1);
-        if let Err(e) = r {
-            bar.suspend(|| eprintln!("error: {}: {e}", path.display()));
+        match r {
+            Ok(o) => {
+                for w in &o.warnings {
+                    bar.suspend(|| eprintln!("warning: {w}"));
+                }
+            }
+            Err(e) => bar.suspend(|| eprintln!("error: {}: {e}", path.display())),
         }
     })
     .context("batch analysis")?;
     bar.finish_and_clear();
+    // Interrupted: summaries.csv is written; end by the signal (status 130 / 143).
+    drop(_lock);
+    crate::signals::end_if_interrupted();
     let mut failed = 0;
     let mut text = String::new();
     for r in &results {

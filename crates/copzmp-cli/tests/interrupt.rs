@@ -270,3 +270,97 @@ fn zmp_sigterm_removes_its_temporary() {
     assert!(!out.join("zmp.csv").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// `n` trials named `t0…` of `samples` samples each, in `dir/batch/`.
+fn write_batch(dir: &Path, n: usize, samples: usize) -> PathBuf {
+    let batch = dir.join("batch");
+    std::fs::create_dir_all(&batch).unwrap();
+    let data = write_trial(dir, samples);
+    let text = std::fs::read_to_string(&data).unwrap();
+    let folder = data.parent().unwrap().display().to_string();
+    for i in 0..n {
+        let t = text
+            .replace("name = \"long\"", &format!("name = \"t{i}\""))
+            .replace("\"com.csv\"", &format!("\"{folder}/com.csv\""))
+            .replace("\"truth.csv\"", &format!("\"{folder}/truth.csv\""));
+        std::fs::write(batch.join(format!("t{i}.toml")), t).unwrap();
+    }
+    batch
+}
+
+fn status_column(out: &Path) -> Vec<String> {
+    std::fs::read_to_string(out.join("summaries.csv"))
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(2).unwrap().to_owned())
+        .collect()
+}
+
+#[test]
+fn interrupted_batch_finishes_running_trials_and_writes_marked_summaries() {
+    let dir = scratch("batch");
+    let batch = write_batch(&dir, 3, 150_000);
+    let out = dir.join("out");
+    std::fs::create_dir_all(&out).unwrap();
+    let mut child = analyze(&batch, &out)
+        .env("RAYON_NUM_THREADS", "1")
+        .spawn()
+        .unwrap();
+    let first = out.join("t0");
+    let start = Instant::now();
+    while !first.is_dir() && start.elapsed() < WAIT {
+        std::thread::sleep(Duration::from_millis(2));
+    }
+    assert!(
+        wait_for_temporary(&mut child, &first),
+        "the first trial ended first"
+    );
+    signal(&child, "INT");
+    let status = child.wait().unwrap();
+    assert_eq!(status.signal(), Some(2), "{status:?}");
+    assert_eq!(status_column(&out), ["ok", "interrupted", "interrupted"]);
+    assert!(
+        first.join("timeseries.csv").exists(),
+        "the running trial finished"
+    );
+    assert!(!out.join("t1").join("timeseries.csv").exists());
+    assert_eq!(hidden(&out), Vec::<String>::new());
+    assert_eq!(hidden(&first), Vec::<String>::new());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn skip_done_recomputes_only_trials_with_newer_inputs() {
+    let dir = scratch("skip");
+    let batch = write_batch(&dir, 2, 300);
+    let out = dir.join("out");
+    let run = |skip: bool| {
+        let mut c = analyze(&batch, &out);
+        if skip {
+            c.arg("--skip-done");
+        }
+        let r = c.output().unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    };
+    run(false);
+    assert_eq!(status_column(&out), ["ok", "ok"]);
+    let before = std::fs::read_to_string(out.join("summaries.csv")).unwrap();
+    let mtime = |p: PathBuf| std::fs::metadata(p).unwrap().modified().unwrap();
+    let t1_time = mtime(out.join("t1/timeseries.csv"));
+    std::thread::sleep(Duration::from_millis(20));
+    run(true);
+    assert_eq!(status_column(&out), ["up_to_date", "up_to_date"]);
+    // Same numbers as computed (read back from summary.json).
+    let after = std::fs::read_to_string(out.join("summaries.csv")).unwrap();
+    assert_eq!(after.replace("up_to_date", "ok"), before);
+    assert_eq!(mtime(out.join("t1/timeseries.csv")), t1_time);
+    // An input newer than the outputs: that trial only is recomputed.
+    std::thread::sleep(Duration::from_millis(20));
+    let t0 = batch.join("t0.toml");
+    let text = std::fs::read_to_string(&t0).unwrap();
+    std::fs::write(&t0, text + "\n").unwrap();
+    run(true);
+    assert_eq!(status_column(&out), ["ok", "up_to_date"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -5,7 +5,7 @@ Every batch function returns a dict of numpy arrays with a ``status`` (uint8) ar
 ``k`` is ``STATUS_CODES[k]``; the numbers of a non-ok sample are NaN."""
 
 import os
-from typing import Any, Dict, Iterable, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -133,7 +133,10 @@ class Model:
     floating_base: bool
     joint_names: Sequence[str]
     @classmethod
-    def from_urdf(cls, path: PathLike, floating_base: bool = ...) -> "Model": ...
+    def from_urdf(cls, path: PathLike, floating_base: bool = ..., strict_inertia: bool = ...) -> "Model": ...
+    @property
+    def warnings(self) -> List[str]:
+        """What the URDF reader found doubtful but loaded (one message per link)."""
     def zmp(self, motion: Any, plane: ArrayLike = ..., min_normal_force: float = ...,
             gravity: Sequence[float] = ..., differentiate: str = ...) -> Result:
         """Eqs. (8)–(9) and (20) over a motion (DataFrame or dict of motion-file columns)."""

@@ -11,7 +11,7 @@ use super::output::{header, write_row, write_summary};
 use super::pipeline::Pipeline;
 use super::plots::{write_plots, PlotData};
 use super::report::write_report;
-use super::source::{AnalysisError, Recording};
+use super::sources::{AnalysisError, Recording};
 use super::summary::{Summary, SummaryBuilder};
 use crate::io::atomic::write_atomically;
 use crate::io::trial::Trial;
@@ -66,6 +66,72 @@ pub struct TrialOutcome {
     pub files: Vec<PathBuf>,
     /// Time per step.
     pub timings: Timings,
+    /// What the readers found doubtful but loaded ([`Recording::warnings`]).
+    pub warnings: Vec<String>,
+    /// Not recomputed: the outputs were complete and newer than every input
+    /// ([`BatchOptions::skip_done`]); the summary is the one read back from `summary.json`.
+    pub up_to_date: bool,
+}
+
+/// Options of a batch run ([`analyze_batch_with`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct BatchOptions {
+    /// Do not recompute a trial whose outputs (`timeseries.csv`, `summary.json` and, with plots,
+    /// `report.html`) all exist and are newer than every file it reads
+    /// ([`Trial::input_files`]); its row in `summaries.csv` has status `up_to_date`.
+    pub skip_done: bool,
+}
+
+impl BatchOptions {
+    /// Options with `skip_done` set as given.
+    ///
+    /// ```
+    /// assert!(copzmp::analysis::batch::BatchOptions::default().skip_done(true).skip_done);
+    /// ```
+    pub fn skip_done(mut self, skip: bool) -> Self {
+        self.skip_done = skip;
+        self
+    }
+}
+
+/// The outcome of a previous run of `trial` into `out_dir` if it is complete and newer than
+/// every input of the trial (a file's modification time; an output not strictly newer than the
+/// newest input counts as stale), else `None`.
+fn up_to_date(trial: &Path, out_dir: &Path, options: AnalysisOptions) -> Option<TrialOutcome> {
+    let spec = Trial::read(trial).ok()?;
+    let modified = |p: &Path| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    let newest_input = spec
+        .input_files()
+        .iter()
+        .map(|p| modified(p))
+        .collect::<Option<Vec<_>>>()?
+        .into_iter()
+        .max()?;
+    let mut files = vec![out_dir.join("timeseries.csv"), out_dir.join("summary.json")];
+    if options.plots {
+        files.push(out_dir.join("report.html"));
+    }
+    let oldest_output = files
+        .iter()
+        .map(|p| modified(p))
+        .collect::<Option<Vec<_>>>()?
+        .into_iter()
+        .min()?;
+    if oldest_output <= newest_input {
+        return None;
+    }
+    let text = std::fs::read_to_string(out_dir.join("summary.json")).ok()?;
+    let summary: Summary = serde_json::from_str(&text).ok()?;
+    Some(TrialOutcome {
+        trial: trial.to_path_buf(),
+        out_dir: out_dir.to_path_buf(),
+        summary,
+        files,
+        timings: Timings::default(),
+        warnings: Vec::new(),
+        up_to_date: true,
+    })
 }
 
 /// Analyses the trial file `trial` into the folder `out_dir` (created if needed): writes
@@ -95,7 +161,7 @@ pub fn analyze_trial(
 /// one place that sets it up, for the CLI, the batch runner and the Python package.
 ///
 /// ```
-/// use copzmp::analysis::{batch::pipeline_for, source::Recording};
+/// use copzmp::analysis::{batch::pipeline_for, sources::Recording};
 /// use copzmp::io::trial::Trial;
 /// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/flat.toml");
 /// let recording = Recording::load(&Trial::read(&path).unwrap()).unwrap();
@@ -128,7 +194,7 @@ pub fn analyze_recording(
     let trial = &recording.trial;
     let io = |path: &Path| {
         let path = path.to_path_buf();
-        move |source| AnalysisError::Io { path, source }
+        move |error| AnalysisError::Io { path, error }
     };
     std::fs::create_dir_all(out_dir).map_err(io(out_dir))?;
     let names: Vec<String> = trial.contacts.iter().map(|c| c.name.clone()).collect();
@@ -197,7 +263,7 @@ pub fn analyze_recording(
     if options.plots {
         let plots = write_plots(out_dir, &plot).map_err(|e| AnalysisError::Io {
             path: out_dir.to_path_buf(),
-            source: std::io::Error::other(e.to_string()),
+            error: std::io::Error::other(e.to_string()),
         })?;
         files.extend(plots);
         write_report(out_dir, &summary).map_err(io(&out_dir.join("report.html")))?;
@@ -214,6 +280,8 @@ pub fn analyze_recording(
             compute_and_write,
             plots: t.elapsed().as_secs_f64(),
         },
+        warnings: recording.warnings.clone(),
+        up_to_date: false,
     })
 }
 
@@ -233,15 +301,15 @@ pub fn analyze_recording(
 pub fn expand_inputs(inputs: &[PathBuf]) -> Result<Vec<PathBuf>, AnalysisError> {
     let mut out = Vec::new();
     for input in inputs {
-        let meta = std::fs::metadata(input).map_err(|source| AnalysisError::Io {
+        let meta = std::fs::metadata(input).map_err(|error| AnalysisError::Io {
             path: input.clone(),
-            source,
+            error,
         })?;
         if meta.is_dir() {
             let mut found: Vec<PathBuf> = std::fs::read_dir(input)
-                .map_err(|source| AnalysisError::Io {
+                .map_err(|error| AnalysisError::Io {
                     path: input.clone(),
-                    source,
+                    error,
                 })?
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml"))
@@ -258,10 +326,26 @@ pub fn expand_inputs(inputs: &[PathBuf]) -> Result<Vec<PathBuf>, AnalysisError> 
 /// Analyses several trials in parallel (rayon), each into `out_root/<trial name>/`, and writes
 /// `out_root/summaries.csv` with one row per trial (failed trials too, with their error).
 /// `done` is called as each trial finishes. Two trials with the same name are an error.
+/// [`analyze_batch_with`] with the default [`BatchOptions`].
 pub fn analyze_batch(
     trials: &[PathBuf],
     out_root: &Path,
     options: AnalysisOptions,
+    done: &(dyn Fn(&Path, &Result<TrialOutcome, AnalysisError>) + Sync),
+) -> Result<Vec<Result<TrialOutcome, AnalysisError>>, AnalysisError> {
+    analyze_batch_with(trials, out_root, options, BatchOptions::default(), done)
+}
+
+/// [`analyze_batch`] with batch options (`skip_done`). Once an interrupt was requested
+/// ([`crate::io::atomic::interrupt_requested`], set by the CLI's SIGINT/SIGTERM handler) no new
+/// trial starts: the running ones finish, the others get
+/// [`AnalysisError::Interrupted`] (status `interrupted` in `summaries.csv`), and
+/// `summaries.csv` is written for what finished.
+pub fn analyze_batch_with(
+    trials: &[PathBuf],
+    out_root: &Path,
+    options: AnalysisOptions,
+    batch: BatchOptions,
     done: &(dyn Fn(&Path, &Result<TrialOutcome, AnalysisError>) + Sync),
 ) -> Result<Vec<Result<TrialOutcome, AnalysisError>>, AnalysisError> {
     // Read the trial files first: names must be unique (they name the folders).
@@ -276,7 +360,7 @@ pub fn analyze_batch(
         if let Some((other, _)) = names.iter().find(|(_, n)| *n == name) {
             return Err(AnalysisError::Io {
                 path: path.clone(),
-                source: std::io::Error::other(format!(
+                error: std::io::Error::other(format!(
                     "trial name `{name}` is also the name of {}: output folders would collide",
                     other.display()
                 )),
@@ -284,23 +368,34 @@ pub fn analyze_batch(
         }
         names.push((path.clone(), name));
     }
-    std::fs::create_dir_all(out_root).map_err(|source| AnalysisError::Io {
+    std::fs::create_dir_all(out_root).map_err(|error| AnalysisError::Io {
         path: out_root.to_path_buf(),
-        source,
+        error,
     })?;
     let results: Vec<Result<TrialOutcome, AnalysisError>> = names
         .par_iter()
         .map(|(path, name)| {
-            let r = analyze_trial(path, &out_root.join(name), options, &|_, _| {});
+            let out_dir = out_root.join(name);
+            let r = if let Some(signal) = crate::io::atomic::interrupt_requested() {
+                Err(AnalysisError::Interrupted { signal })
+            } else if let Some(previous) = batch
+                .skip_done
+                .then(|| up_to_date(path, &out_dir, options))
+                .flatten()
+            {
+                Ok(previous)
+            } else {
+                analyze_trial(path, &out_dir, options, &|_, _| {})
+            };
             done(path, &r);
             r
         })
         .collect();
     let table = out_root.join("summaries.csv");
-    write_atomically(&table, |w| write_summary_table(w, &names, &results)).map_err(|source| {
+    write_atomically(&table, |w| write_summary_table(w, &names, &results)).map_err(|error| {
         AnalysisError::Io {
             path: table.clone(),
-            source,
+            error,
         }
     })?;
     Ok(results)
@@ -346,8 +441,9 @@ fn write_summary_table(
                 let s = &o.summary;
                 writeln!(
                     w,
-                    "{},{file},ok,{},{},{},{},{},{},{},{},{},{},",
+                    "{},{file},{},{},{},{},{},{},{},{},{},{},{},",
                     csv_text(name),
+                    if o.up_to_date { "up_to_date" } else { "ok" },
                     s.samples,
                     s.duration,
                     s.phases.single.seconds,
@@ -361,9 +457,14 @@ fn write_summary_table(
                 )?;
             }
             Err(e) => {
+                let status = if matches!(e, AnalysisError::Interrupted { .. }) {
+                    "interrupted"
+                } else {
+                    "error"
+                };
                 writeln!(
                     w,
-                    "{},{file},error,,,,,,,,,,,{}",
+                    "{},{file},{status},,,,,,,,,,,{}",
                     csv_text(name),
                     csv_text(&e.to_string())
                 )?;

@@ -204,12 +204,12 @@ pub enum PlotError {
         message: String,
     },
     /// Writing the file failed.
-    #[error("{file}: {source}")]
+    #[error("{file}: {error}")]
     Io {
         /// The output file.
         file: String,
         /// The error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
 }
 
@@ -579,10 +579,10 @@ pub fn write_plots(dir: &Path, d: &PlotData) -> Result<Vec<PathBuf>, PlotError> 
                 message,
             })?;
         }
-        crate::io::atomic::write_bytes_atomically(&svg_path, svg.as_bytes()).map_err(|source| {
+        crate::io::atomic::write_bytes_atomically(&svg_path, svg.as_bytes()).map_err(|error| {
             PlotError::Io {
                 file: svg_path.display().to_string(),
-                source,
+                error,
             }
         })?;
         written.push(svg_path);
@@ -601,9 +601,9 @@ pub fn write_plots(dir: &Path, d: &PlotData) -> Result<Vec<PathBuf>, PlotError> 
                 message,
             });
         }
-        std::fs::rename(&tmp, &png_path).map_err(|source| PlotError::Io {
+        std::fs::rename(&tmp, &png_path).map_err(|error| PlotError::Io {
             file: png_path.display().to_string(),
-            source,
+            error,
         })?;
         written.push(png_path);
     }

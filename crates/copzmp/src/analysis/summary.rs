@@ -4,13 +4,13 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::pipeline::{ContactResult, SampleResult};
 use super::{Phase, Status};
 
 /// Time spent in one phase.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct PhaseTime {
     /// Samples in the phase.
     pub samples: usize,
@@ -19,7 +19,7 @@ pub struct PhaseTime {
 }
 
 /// Times in each support phase.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Phases {
     /// No contact loaded.
     pub flight: PhaseTime,
@@ -32,7 +32,7 @@ pub struct Phases {
 }
 
 /// The largest value of a quantity and when.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Peak {
     /// The largest value (unit of the quantity).
     pub max: f64,
@@ -45,7 +45,7 @@ pub struct Peak {
 }
 
 /// The smallest value of a quantity and when.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Low {
     /// The smallest value.
     pub min: f64,
@@ -56,7 +56,7 @@ pub struct Low {
 }
 
 /// Per-contact figures.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContactSummary {
     /// Contact name.
     pub name: String,
@@ -67,7 +67,7 @@ pub struct ContactSummary {
 }
 
 /// The summary written to `summary.json` and printed by the CLI.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     /// Trial name.
     pub trial: String,

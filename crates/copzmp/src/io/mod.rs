@@ -4,9 +4,12 @@
 pub mod atomic;
 pub mod c3d;
 pub mod motion;
+pub mod segments;
+pub mod stance;
 pub mod table;
 pub mod trial;
 pub mod urdf;
+pub mod zmp_csv;
 
 /// `text` from an input file as it may be printed in a message: control characters (newlines,
 /// escape sequences a terminal would obey) and backticks (which delimit names in messages)
