@@ -81,7 +81,7 @@ fn cli_messages_say_each_clause_once() {
         if let Some(clause) = repeated_clause(message) {
             failures.push(format!("{name}: `{message}` says `{clause}` twice"));
         }
-        if message.chars().any(char::is_control) {
+        if message.chars().any(|c| c.is_control() && c != '\n') {
             failures.push(format!("{name}: {message:?} has raw control characters"));
         }
     }

@@ -332,8 +332,9 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                 if let Some(clause) = repeated_clause(&message) {
                     failures.push(format!("{name}: message `{message}` says `{clause}` twice"));
                 }
-                // Names from the file are printed escaped: no raw control characters.
-                if message.chars().any(char::is_control) {
+                // Names from the file are printed escaped: no raw control characters (the line breaks of
+                // the TOML parser's multi-line message with its source snippet are layout).
+                if message.chars().any(|c| c.is_control() && c != '\n') {
                     failures.push(format!(
                         "{name}: message {message:?} contains raw control characters"
                     ));

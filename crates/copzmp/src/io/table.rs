@@ -354,7 +354,8 @@ impl Table {
         self.require_complete(&[name])?;
         let column = self.column(name)?;
         for (row, pair) in column.windows(2).enumerate() {
-            if !(pair[1] > pair[0]) {
+            // Not strictly increasing, NaN included (no ordering).
+            if pair[1].partial_cmp(&pair[0]) != Some(std::cmp::Ordering::Greater) {
                 return Err(TableError::NotIncreasing {
                     file: self.file.clone(),
                     line: self.line_of_row(row + 1),
