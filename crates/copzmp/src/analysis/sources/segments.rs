@@ -6,6 +6,7 @@ use std::path::Path;
 use super::{AnalysisError, BodySource, BodyWorkspace, ContactFrames, LoadContext};
 use crate::algorithms::differentiate::Scheme;
 use crate::analysis::Status;
+use crate::balance::gravito_inertial_wrench;
 use crate::io::segments::{read_segment_model, read_segment_motion};
 use crate::io::table::Table;
 use crate::model::segments::{SegmentModel, SegmentMotion};
@@ -66,7 +67,13 @@ impl BodySource for SegmentBody {
             .model
             .centroidal(self.motion.sample(sample))
             .map_err(|_| Status::NonFinite)?;
-        let gi = c.gravito_inertial_wrench(self.gravity); // eqs. (8)–(9)
+        let gi = gravito_inertial_wrench(
+            c.mass,
+            c.com,
+            c.com_acceleration,
+            c.angular_momentum_rate,
+            self.gravity,
+        ); // eqs. (8)–(9)
         if gi.is_finite() {
             Ok(gi)
         } else {
