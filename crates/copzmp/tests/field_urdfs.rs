@@ -176,7 +176,7 @@ fn field_robots_give_pinocchios_zmp() {
                     &c.angular_momentum_rate,
                     &reference.xyz(row, "dhg"),
                 ));
-            let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+            let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
             let zmp = zero_moment_point(&gi, &Plane::horizontal(0.0), 5.0).unwrap();
             let d = (zmp.point.x - reference.get(row, "zmp.x"))
                 .hypot(zmp.point.y - reference.get(row, "zmp.y"));

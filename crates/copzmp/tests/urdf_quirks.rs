@@ -145,7 +145,7 @@ fn zmp(m: &Model) -> Vec3 {
         *a = 1.0 - 0.2 * i as f64;
     }
     let kin = kinematics::forward_kinematics(m, &mut data, &s).unwrap();
-    let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+    let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
     zero_moment_point(&gi, &Plane::horizontal(0.0), 1.0)
         .unwrap()
         .point
@@ -352,7 +352,7 @@ fn massless_moving_links_change_nothing() {
         s.accelerations_mut()[j] = 9.0;
     }
     let kin = kinematics::forward_kinematics(&m, &mut data, &s).unwrap();
-    let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+    let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
     let z = zero_moment_point(&gi, &Plane::horizontal(0.0), 1.0)
         .unwrap()
         .point
@@ -420,7 +420,7 @@ fn mimic_chains_compose_and_give_the_leaders_motion() {
     s.velocities_mut().copy_from_slice(&v);
     s.accelerations_mut().copy_from_slice(&a);
     let kin = kinematics::forward_kinematics(&reference, &mut data, &s).unwrap();
-    let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+    let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
     let z_ref = zero_moment_point(&gi, &Plane::horizontal(0.0), 1.0)
         .unwrap()
         .point

@@ -29,12 +29,12 @@ pub struct MissingCell {
 #[non_exhaustive]
 pub enum TableError {
     /// The file could not be opened or read.
-    #[error("{file}: {source}")]
+    #[error("{file}: {error}")]
     Io {
         /// File name.
         file: String,
-        /// The I/O error.
-        source: std::io::Error,
+        /// The I/O error (in the message, so not repeated as a source: a chain prints it once).
+        error: std::io::Error,
     },
     /// The CSV structure is broken (bad quoting, invalid UTF-8 in the header, …).
     #[error("{file}:{line}: malformed CSV: {message}")]
@@ -156,9 +156,9 @@ impl Table {
     /// Reads a CSV file.
     pub fn read_csv(path: &Path) -> Result<Self, TableError> {
         let file = path.display().to_string();
-        let reader = std::fs::File::open(path).map_err(|source| TableError::Io {
+        let reader = std::fs::File::open(path).map_err(|error| TableError::Io {
             file: file.clone(),
-            source,
+            error,
         })?;
         Self::from_reader(&file, std::io::BufReader::with_capacity(1 << 16, reader))
     }
@@ -259,8 +259,8 @@ impl Table {
                         return Err(TableError::NotANumber {
                             file: file.to_owned(),
                             line,
-                            column: names[index].clone(),
-                            value: text,
+                            column: crate::io::escaped(&names[index]),
+                            value: crate::io::escaped(&text),
                         });
                     }
                 };
