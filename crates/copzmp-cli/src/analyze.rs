@@ -8,7 +8,7 @@ use std::fmt::Write as _;
 use std::io::Write as _;
 
 use anyhow::Context;
-use copzmp::analysis::batch::{analyze_batch, expand_inputs};
+use copzmp::analysis::batch::{analyze_batch_with, expand_inputs, BatchOptions};
 use copzmp::analysis::{analyze_trial, AnalysisOptions};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
@@ -41,6 +41,10 @@ pub struct Args {
     /// extra pass).
     #[arg(long)]
     pub timings: bool,
+    /// Several trials: do not recompute a trial whose outputs are complete and newer than every
+    /// file it reads (status `up_to_date` in summaries.csv).
+    #[arg(long)]
+    pub skip_done: bool,
 }
 
 /// The bundled example trial: next to the source tree of this executable, else in the current
@@ -83,6 +87,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         anyhow::bail!("no trial file (*.toml) in {}", inputs[0].display());
     }
     let single = trials.len() == 1 && !inputs.iter().any(|p| p.is_dir());
+    // One run per output folder at a time: a second run fails here, naming the first.
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating the output folder {}", args.out.display()))?;
+    let _lock = copzmp::io::atomic::OutputLock::acquire(&args.out)?;
     if single {
         let trial = &trials[0];
         let bar = progress_bar();
@@ -90,8 +98,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             bar.set_length(total as u64);
             bar.set_position(done as u64);
         })
-        .with_context(|| format!("analysing {}", trial.display()))?;
+        .map_err(|e| {
+            // The trial file is named once: by the error when it is about the trial itself.
+            let shown = trial.display().to_string();
+            if e.to_string().contains(&shown) {
+                anyhow::Error::new(e).context("analysing the trial")
+            } else {
+                anyhow::Error::new(e).context(format!("analysing {shown}"))
+            }
+        })?;
         bar.finish_and_clear();
+        for w in &outcome.warnings {
+            eprintln!("warning: {w}");
+        }
         let mut text = outcome.summary.to_text();
         let _ = writeln!(text, "wrote {}", outcome.out_dir.display());
         for f in &outcome.files {
@@ -118,14 +137,25 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     }
     let bar = progress_bar();
     bar.set_length(trials.len() as u64);
-    let results = analyze_batch(&trials, &args.out, options, &|path, r| {
+    // SIGINT/SIGTERM: no new trial starts, the running ones finish, summaries.csv is written.
+    crate::signals::defer_first_signal();
+    let batch = BatchOptions::default().skip_done(args.skip_done);
+    let results = analyze_batch_with(&trials, &args.out, options, batch, &|path, r| {
         bar.inc(1);
-        if let Err(e) = r {
-            bar.suspend(|| eprintln!("error: {}: {e}", path.display()));
+        match r {
+            Ok(o) => {
+                for w in &o.warnings {
+                    bar.suspend(|| eprintln!("warning: {w}"));
+                }
+            }
+            Err(e) => bar.suspend(|| eprintln!("error: {}: {e}", path.display())),
         }
     })
     .context("batch analysis")?;
     bar.finish_and_clear();
+    // Interrupted: summaries.csv is written; end by the signal (status 130 / 143).
+    drop(_lock);
+    crate::signals::end_if_interrupted();
     let mut failed = 0;
     let mut text = String::new();
     for r in &results {

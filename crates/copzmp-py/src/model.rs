@@ -46,19 +46,34 @@ pub(crate) fn csv_of_columns(names: &[String], values: &[f64], n: usize) -> Stri
 
 #[pymethods]
 impl ModelPy {
-    /// Loads a URDF file; `floating_base` False fixes the root link to the world.
+    /// Loads a URDF file; `floating_base` False fixes the root link to the world;
+    /// `strict_inertia` True refuses physically doubtful inertias instead of loading them with a
+    /// warning per link (`Model.warnings`).
     #[staticmethod]
-    #[pyo3(signature = (path, floating_base=true))]
-    fn from_urdf(py: Python<'_>, path: std::path::PathBuf, floating_base: bool) -> PyResult<Self> {
+    #[pyo3(signature = (path, floating_base=true, strict_inertia=false))]
+    fn from_urdf(
+        py: Python<'_>,
+        path: std::path::PathBuf,
+        floating_base: bool,
+        strict_inertia: bool,
+    ) -> PyResult<Self> {
         let base = if floating_base {
             BaseJoint::Floating
         } else {
             BaseJoint::Fixed
         };
+        let options = UrdfOptions::with_base(base).strict_inertia(strict_inertia);
         let model = py
-            .detach(|| Model::from_urdf_file_with(&path, &UrdfOptions::with_base(base)))
+            .detach(|| Model::from_urdf_file_with(&path, &options))
             .map_err(|e| file_error(py, &e))?;
         Ok(Self { model })
+    }
+
+    /// What the URDF reader found doubtful but loaded (one message per link: file, line, what
+    /// is wrong and by how much).
+    #[getter]
+    fn warnings(&self) -> Vec<String> {
+        self.model.warnings().to_vec()
     }
 
     /// Model name.

@@ -77,3 +77,17 @@ def test_errors_are_python_exceptions_with_the_rust_message(tmp_path):
         model.zmp(motion_columns(), differentiate="savgol:10:3")
     with pytest.raises(ValueError, match="motion"):
         model.zmp([1, 2, 3])
+
+
+def test_doubtful_inertia_warns_and_strict_refuses(tmp_path):
+    urdf = tmp_path / "flat.urdf"
+    urdf.write_text(
+        '<robot name="r"><link name="a"><inertial><mass value="1"/>'
+        '<inertia ixx="3e-6" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial>'
+        '<visual><material/><geometry><mesh/></geometry></visual></link></robot>'
+    )
+    m = copzmp.Model.from_urdf(urdf)
+    assert len(m.warnings) == 1 and "triangle inequality" in m.warnings[0]
+    assert copzmp.Model.from_urdf(URDF).warnings == []
+    with pytest.raises(copzmp.CopzmpFileError, match="flat.urdf:1:"):
+        copzmp.Model.from_urdf(urdf, strict_inertia=True)

@@ -4,14 +4,14 @@
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::pipeline::{ContactResult, SampleResult};
 use super::readable::{degrees, mm, newton_metres, newtons, seconds};
 use super::{Phase, Status};
 
 /// Time spent in one phase.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct PhaseTime {
     /// Samples in the phase.
     pub samples: usize,
@@ -20,7 +20,7 @@ pub struct PhaseTime {
 }
 
 /// Times in each support phase.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Phases {
     /// No contact loaded.
     pub flight: PhaseTime,
@@ -33,7 +33,7 @@ pub struct Phases {
 }
 
 /// The largest value of a quantity and when.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Peak {
     /// The largest value (unit of the quantity).
     pub max: f64,
@@ -46,7 +46,7 @@ pub struct Peak {
 }
 
 /// The smallest value of a quantity and when.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Low {
     /// The smallest value.
     pub min: f64,
@@ -57,7 +57,7 @@ pub struct Low {
 }
 
 /// Per-contact figures.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContactSummary {
     /// Contact name.
     pub name: String,
@@ -79,8 +79,19 @@ pub struct InputWarning {
     pub message: String,
 }
 
+impl core::fmt::Display for InputWarning {
+    /// `file: message` (the message alone when it already starts with the file's name).
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        if self.message.starts_with(&self.file) {
+            f.write_str(&self.message)
+        } else {
+            write!(f, "{}: {}", self.file, self.message)
+        }
+    }
+}
+
 /// The summary written to `summary.json` and printed by the CLI.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     /// Trial name.
     pub trial: String,
@@ -467,7 +478,7 @@ impl Summary {
             let _ = writeln!(out, "  time 0 = stamp {ns} ns (ROS 2 bag)");
         }
         for w in &self.warnings {
-            let _ = writeln!(out, "  warning [{}] {}: {}", w.code, w.file, w.message);
+            let _ = writeln!(out, "  warning [{}] {w}", w.code);
         }
         let p = &self.phases;
         let _ = writeln!(

@@ -23,12 +23,12 @@ use crate::spatial::{Point3, Rotation, Vec3};
 #[non_exhaustive]
 pub enum SegmentError {
     /// The file could not be read.
-    #[error("{file}: {source}")]
+    #[error("{file}: {error}")]
     Io {
         /// File name.
         file: String,
         /// The I/O error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
     /// TOML syntax error or a key of the wrong type, unknown or missing.
     #[error("{file}:{line}:{column}: {message}")]
@@ -154,14 +154,14 @@ pub enum SegmentError {
         norm: f64,
     },
     /// Derivatives could not be computed (e.g. too few samples for the scheme).
-    #[error("{file}: differentiating `{column}`: {source}")]
+    #[error("{file}: differentiating `{column}`: {error}")]
     Differentiate {
         /// File name.
         file: String,
         /// First column of the group being differentiated.
         column: String,
         /// The cause.
-        source: DifferentiateError,
+        error: DifferentiateError,
     },
     /// The segments read do not make a model (see [`SegmentModelError`]).
     #[error(transparent)]
@@ -196,9 +196,9 @@ fn line_column(text: &str, offset: usize) -> (usize, usize) {
 /// Reads `segments.toml` (see [`parse_segment_model`]).
 pub fn read_segment_model(path: &Path) -> Result<SegmentModel, SegmentError> {
     let file = path.display().to_string();
-    let text = std::fs::read_to_string(path).map_err(|source| SegmentError::Io {
+    let text = std::fs::read_to_string(path).map_err(|error| SegmentError::Io {
         file: file.clone(),
-        source,
+        error,
     })?;
     parse_segment_model(&file, &text)
 }
@@ -334,10 +334,10 @@ pub fn segment_motion_from_table(
     let file = table.file().to_owned();
     scheme
         .validate()
-        .map_err(|source| SegmentError::Differentiate {
+        .map_err(|error| SegmentError::Differentiate {
             file: file.clone(),
             column: "time".into(),
-            source,
+            error,
         })?;
     // Columns that look like a segment's pose or derivatives but name no segment.
     for name in table.names() {
@@ -357,10 +357,10 @@ pub fn segment_motion_from_table(
     let n = times.len();
     let k = model.segments().len();
     let mut states = vec![SegmentState::at_rest(Point3::origin(), Rotation::identity()); n * k];
-    let differentiate_error = |column: &str, source| SegmentError::Differentiate {
+    let differentiate_error = |column: &str, error| SegmentError::Differentiate {
         file: file.clone(),
         column: column.to_owned(),
-        source,
+        error,
     };
     for (j, seg) in model.segments().iter().enumerate() {
         let name = seg.name();

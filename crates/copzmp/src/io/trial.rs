@@ -26,12 +26,12 @@ pub const MAX_TRIAL_FILE_BYTES: u64 = 1 << 20;
 #[non_exhaustive]
 pub enum TrialError {
     /// The file could not be read.
-    #[error("{file}: {source}")]
+    #[error("{file}: {error}")]
     Io {
         /// Trial file.
         file: String,
-        /// The I/O error.
-        source: std::io::Error,
+        /// The I/O error (in the message, so not repeated as a source: a chain prints it once).
+        error: std::io::Error,
     },
     /// The file is larger than [`MAX_TRIAL_FILE_BYTES`].
     #[error("{file}: {bytes} bytes, more than the {max} accepted for a trial file")]
@@ -98,6 +98,9 @@ pub enum BodySpec {
         urdf: PathBuf,
         /// Whether the root link is a floating base.
         floating_base: bool,
+        /// Refuse physically doubtful inertias instead of warning (`model.strict_inertia`,
+        /// default false; [`crate::model::UrdfOptions::strict_inertia`]).
+        strict_inertia: bool,
         /// The motion CSV.
         motion: PathBuf,
     },
@@ -302,6 +305,7 @@ struct RawModel {
     urdf: Option<String>,
     segments: Option<String>,
     floating_base: Option<bool>,
+    strict_inertia: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -365,12 +369,45 @@ struct RawSensor {
 pub const MAX_LOAD_CELLS: usize = 32;
 
 impl Trial {
+    /// Every file the trial reads: the trial file itself, its model and motion (or body) files
+    /// and each contact's sensor file (once each, in that order). A batch run with `skip_done`
+    /// compares their modification times with its outputs'.
+    ///
+    /// ```
+    /// let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/flat.toml");
+    /// let trial = copzmp::io::trial::Trial::read(&path).unwrap();
+    /// let files = trial.input_files();
+    /// assert_eq!(files[0], path);
+    /// assert!(files.iter().any(|f| f.ends_with("biped/biped.urdf")));
+    /// ```
+    pub fn input_files(&self) -> Vec<PathBuf> {
+        let mut files = vec![self.path.clone()];
+        match &self.body {
+            Some(BodySpec::Urdf { urdf, motion, .. }) => {
+                files.extend([urdf.clone(), motion.clone()])
+            }
+            Some(BodySpec::Segments { segments, motion }) => {
+                files.extend([segments.clone(), motion.clone()])
+            }
+            Some(BodySpec::CenterOfMass { file, .. }) => files.push(file.clone()),
+            None => {}
+        }
+        for c in &self.contacts {
+            if let Some(f) = c.sensor.file() {
+                if !files.iter().any(|g| g == f) {
+                    files.push(f.to_path_buf());
+                }
+            }
+        }
+        files
+    }
+
     /// Reads and checks a trial file.
     pub fn read(path: &Path) -> Result<Self, TrialError> {
         let file = path.display().to_string();
-        let io = |source| TrialError::Io {
+        let io = |error| TrialError::Io {
             file: file.clone(),
-            source,
+            error,
         };
         let bytes = std::fs::metadata(path).map_err(io)?.len();
         if bytes > MAX_TRIAL_FILE_BYTES {
@@ -669,12 +706,18 @@ impl Checker {
                     (Some(urdf), None) => Ok(Some(BodySpec::Urdf {
                         urdf: self.path("model.urdf", &urdf)?,
                         floating_base: m.floating_base.unwrap_or(true),
+                        strict_inertia: m.strict_inertia.unwrap_or(false),
                         motion,
                     })),
                     (None, Some(segments)) => {
                         if m.floating_base.is_some() {
                             return Err(
                                 self.invalid("model.floating_base", "only for `urdf` models")
+                            );
+                        }
+                        if m.strict_inertia.is_some() {
+                            return Err(
+                                self.invalid("model.strict_inertia", "only for `urdf` models")
                             );
                         }
                         Ok(Some(BodySpec::Segments {
@@ -1000,6 +1043,7 @@ bias = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
                 urdf,
                 motion,
                 floating_base,
+                ..
             }) => {
                 assert_eq!(urdf, Path::new("dir/biped/biped.urdf"));
                 assert_eq!(motion, Path::new("dir/flat/motion.csv"));

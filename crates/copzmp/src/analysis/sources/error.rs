@@ -89,12 +89,12 @@ pub enum AnalysisError {
     #[error(transparent)]
     Mcap(#[from] crate::io::mcap::McapReadError),
     /// A C3D file could not be read or has no usable force plates.
-    #[error("{file}: {source}")]
+    #[error("{file}: {error}")]
     C3d {
         /// The C3D file.
         file: String,
         /// The error.
-        source: C3dError,
+        error: C3dError,
     },
     /// A force plate named in the trial is not in its C3D file.
     #[error("{file}: `{key}`: plate {plate} does not exist ({file_c3d} has {plates} plates)")]
@@ -124,12 +124,19 @@ pub enum AnalysisError {
         /// The tolerance, m ([`SURFACE_TOLERANCE`](super::SURFACE_TOLERANCE)).
         tolerance: f64,
     },
+    /// The trial was not analysed: the batch run was interrupted (SIGINT, SIGTERM) before it
+    /// started (`summaries.csv` marks it `interrupted`).
+    #[error("not analysed: the run was interrupted by signal {signal} before this trial started")]
+    Interrupted {
+        /// The signal number (2 SIGINT, 15 SIGTERM).
+        signal: i32,
+    },
     /// Writing an output file failed.
-    #[error("{path}: {source}")]
+    #[error("{path}: {error}")]
     Io {
         /// The file or folder.
         path: PathBuf,
         /// The error.
-        source: std::io::Error,
+        error: std::io::Error,
     },
 }

@@ -306,9 +306,9 @@ impl<'a> LoadContext<'a> {
         {
             Some(k) => k,
             None => {
-                let c3d_err = |source| AnalysisError::C3d {
+                let c3d_err = |error| AnalysisError::C3d {
                     file: path.display().to_string(),
-                    source,
+                    error,
                 };
                 let series = crate::io::c3d::C3d::read(path)
                     .map_err(c3d_err)?

@@ -1,6 +1,7 @@
 //! [`Recording`]: a trial's sources loaded, on one time base, and the per-sample
 //! [`Workspace`] they fill.
 
+use crate::analysis::summary::InputWarning;
 use super::{
     body_source, contact_source, AnalysisError, BodySource, BodyWorkspace, ContactFrames,
     ContactSource, LoadContext, SampleInputs,
@@ -44,8 +45,8 @@ pub struct Recording {
     /// The model frame of each contact's sole (`contact.link`), when there is a model.
     pub sole_frames: Vec<Option<FrameId>>,
     /// Warnings of the files read (C3D files read on despite a defect, plates flipped, joint
-    /// names of a bag that the model lacks, …), once per file; recorded in `summary.json`.
-    pub warnings: Vec<crate::analysis::summary::InputWarning>,
+    /// names of a bag that the model lacks, doubtful URDF inertias, …), once per file; recorded in `summary.json`.
+    pub warnings: Vec<InputWarning>,
 }
 
 /// Per-sample values of a recording, filled by [`Recording::load_sample`] (allocated once).
@@ -71,6 +72,7 @@ impl Recording {
             Some(BodySpec::Urdf {
                 urdf,
                 floating_base,
+                strict_inertia,
                 ..
             }) => {
                 let base = if *floating_base {
@@ -78,15 +80,30 @@ impl Recording {
                 } else {
                     BaseJoint::Fixed
                 };
+                let options = UrdfOptions::with_base(base).strict_inertia(*strict_inertia);
                 Some((
-                    Model::from_urdf_file_with(urdf, &UrdfOptions::with_base(base))?,
+                    Model::from_urdf_file_with(urdf, &options)?,
                     urdf.display().to_string(),
                 ))
             }
             _ => None,
         };
+        let model_warnings: Vec<InputWarning> =
+            model
+                .as_ref()
+                .map_or_else(Vec::new, |(m, file): &(Model, String)| {
+                    m.warnings()
+                        .iter()
+                        .map(|message| InputWarning {
+                            file: file.clone(),
+                            code: "urdf".to_owned(),
+                            message: message.clone(),
+                        })
+                        .collect()
+                });
         let has_model = model.is_some();
         let mut cx = LoadContext::new(trial, model);
+        cx.warnings = model_warnings;
         super::bag::load(&mut cx)?;
         let mut contacts = Vec::with_capacity(trial.contacts.len());
         let mut contact_planes = Vec::with_capacity(trial.contacts.len());

@@ -675,9 +675,9 @@ impl C3d {
                 }
                 let sample = plate
                     .sample(&buf[..p.channels.len()], options.threshold)
-                    .map_err(|source| C3dError::Plate {
+                    .map_err(|error| C3dError::Plate {
                         plate: p.number,
-                        source,
+                        error,
                     })?; // unreachable: channel counts match by construction
                 samples.push(sample);
             }
