@@ -3,7 +3,7 @@
 #
 #   bash tools/fuzz.sh SECONDS [TARGET ...]     # default: every target, SECONDS each (default 30)
 #
-# Targets (fuzz/fuzz_targets/): c3d, urdf, table, trial, motion, segments. The machine has one
+# Targets (fuzz/fuzz_targets/): c3d, urdf, mjcf, table, trial, motion, segments. The machine has one
 # stable Rust toolchain; cargo-fuzz needs nightly flags (-Zsanitizer), which RUSTC_BOOTSTRAP=1
 # unlocks on stable. Seeds come from the project's own files (examples/, tests/data/) and, when
 # present, the public C3D samples in ../shared/data/c3d (read in place, never copied into the
@@ -14,7 +14,7 @@ cd "$(dirname "$0")/.."
 secs="${1:-30}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(c3d urdf table trial motion segments)
+[ ${#targets[@]} -gt 0 ] || targets=(c3d urdf mjcf table trial motion segments)
 export RUSTC_BOOTSTRAP=1
 if ! cargo fuzz --version >/dev/null 2>&1; then
   cargo install cargo-fuzz --locked --version 0.13.2 >/dev/null
@@ -28,6 +28,7 @@ seed() { # seed TARGET FILE...: copy seed files into the working corpus
 }
 seed c3d ../shared/data/c3d/*/*.c3d ../shared/data/c3d/*/*.C3D tests/bad_inputs/c3d/*
 seed urdf examples/biped/biped.urdf crates/copzmp/tests/data/robots/*.urdf tests/bad_inputs/urdf/*
+seed mjcf examples/biped/biped.xml tests/bad_inputs/mjcf/*
 seed trial examples/*.toml tests/bad_inputs/trial/*
 seed segments tests/bad_inputs/segments/*
 for f in examples/*/motion.csv examples/*/ft.csv; do

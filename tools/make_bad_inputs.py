@@ -242,6 +242,47 @@ def urdf_cases():
 
 
 # ---------------------------------------------------------------- CSV
+# ---------------------------------------------------------------- MJCF
+def mjcf(body, head=""):
+    return ('<mujoco model="bad">\n' + head + '  <worldbody>\n    <body name="pelvis" pos="0 0 1">\n'
+            '      <freejoint name="root"/>\n      <geom type="sphere" size="0.1"/>\n'
+            + body + '    </body>\n  </worldbody>\n</mujoco>\n')
+
+
+def mjcf_cases():
+    leg = '      <body name="leg">\n        <joint name="hip" type="{kind}"/>\n{geom}      </body>\n'
+    geom = '        <geom type="capsule" fromto="0 0 0 0 0 -0.4" size="0.04"/>\n'
+    case("mjcf/unknown_joint_type.xml", "mjcf", "Element", "unknown_joint_type.xml:7: <joint name=",
+         mjcf(leg.format(kind="wobbly", geom=geom)))
+    case("mjcf/missing_mesh.xml", "mjcf", "Element", "no_such_foot.stl",
+         mjcf('      <body name="foot">\n        <joint name="ankle"/>\n'
+              '        <geom type="mesh" mesh="foot"/>\n      </body>\n',
+              head='  <asset>\n    <mesh name="foot" file="no_such_foot.stl"/>\n  </asset>\n'))
+    case("mjcf/include_loop_a.xml", "mjcf", "Element", "loop",
+         '<mujoco model="a">\n  <include file="include_loop_b.xml"/>\n</mujoco>\n')
+    case("mjcf/include_loop_b.xml", "mjcf", "Element", "loop",
+         '<mujoco model="b">\n  <include file="include_loop_a.xml"/>\n</mujoco>\n')
+    case("mjcf/massless_body.xml", "mjcf", "Element", "no mass",
+         mjcf('      <body name="leg">\n        <joint name="hip"/>\n      </body>\n'))
+    case("mjcf/malformed_xml.xml", "mjcf", "Xml", "malformed_xml.xml",
+         '<mujoco model="m">\n  <worldbody>\n    <body name="a">\n  </worldbody>\n</mujoco>\n')
+    case("mjcf/bad_number.xml", "mjcf", "Element", "pos",
+         mjcf('      <body name="leg" pos="0 zero 0">\n        <joint name="hip"/>\n' + geom + '      </body>\n'))
+    case("mjcf/two_orientations.xml", "mjcf", "Element", "orientation given twice",
+         mjcf('      <body name="leg" quat="1 0 0 0" euler="0 0 10">\n        <joint name="hip"/>\n' + geom
+              + '      </body>\n'))
+    case("mjcf/unknown_class.xml", "mjcf", "Element", "nowhere",
+         mjcf('      <body name="leg" childclass="nowhere">\n        <joint name="hip"/>\n' + geom
+              + '      </body>\n'))
+    case("mjcf/nested_free_joint.xml", "mjcf", "Element", "free joint",
+         mjcf(leg.format(kind="free", geom=geom)))
+    case("mjcf/not_mujoco.xml", "mjcf", "Xml", "not <mujoco>", '<robot name="r"/>\n')
+    case("mjcf/open_mesh.xml", "mjcf", "Element", "closed surface",
+         mjcf('      <body name="foot">\n        <joint name="ankle"/>\n'
+              '        <geom type="mesh" mesh="tri"/>\n      </body>\n',
+              head='  <asset>\n    <mesh name="tri" vertex="0 0 0 1 0 0 0 1 0" face="0 1 2"/>\n  </asset>\n'))
+
+
 def csv_cases():
     case("csv/empty.csv", "table", "Empty", "empty.csv", "")
     case("csv/ragged_row.csv", "table", "RaggedRow", "ragged_row.csv:3", "time,hip\n0,0.1\n0.01\n")
@@ -392,6 +433,7 @@ def main():
     os.makedirs(ROOT)
     c3d_cases()
     urdf_cases()
+    mjcf_cases()
     csv_cases()
     trial_cases()
     recording_cases()

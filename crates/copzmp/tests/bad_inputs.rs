@@ -135,6 +135,10 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("model"),
         },
+        "mjcf" => match copzmp::io::mjcf::load_file(path) {
+            Err(x) => Ok(Err(e(x))),
+            Ok(_) => ok("MJCF model"),
+        },
         "table" => match Table::read_csv(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("table"),

@@ -8,6 +8,11 @@
 //! - prismatic: `ω_c = ω_p`, `v_c = v_p + ω_p × r + s q̇`, `α_c = α_p`,
 //!   `a_c = a_p + α_p × r + ω_p × (ω_p × r) + 2 ω_p × s q̇ + s q̈`,
 //!
+//! - spherical, with `R_c` the body rotation (world), `q̇`, `q̈` the relative angular velocity and
+//!   its derivative in body axes: `ω_c = ω_p + R_c q̇`, `v_c = v_p + ω_p × r`,
+//!   `α_c = α_p + R_c q̈ + ω_p × R_c q̇`, `a_c` as for revolute (from `d/dt (R_c q̇) = R_c q̈ +
+//!   ω_c × R_c q̇` and `ω_c × R_c q̇ = ω_p × R_c q̇`),
+//!
 //! where `v` and `a` are the velocity and the classical acceleration of the body-frame origin.
 
 use crate::model::data::BodyMotion;
@@ -125,7 +130,10 @@ pub fn forward_kinematics<'a>(
 ) -> Result<Kinematics<'a>, StateError> {
     state.check(model)?;
     let n = model.consts.len();
-    if data.motion.len() != n || data.torques.len() != model.joint_count() {
+    if data.motion.len() != n
+        || data.torques.len() != model.joint_count()
+        || data.ball_torques.len() != model.balls.len()
+    {
         return Err(StateError::DataMismatch {
             expected: n,
             found: data.motion.len(),
@@ -149,6 +157,27 @@ pub fn forward_kinematics<'a>(
     for i in 1..n {
         let c = &model.consts[i];
         let p = m[c.parent];
+        if c.kind == 3 {
+            let rot_joint = if c.parent_rot_is_identity {
+                p.rot
+            } else {
+                p.rot * c.parent_rot
+            };
+            let (quat, wd, wdd) = state.ball(c.coord);
+            let rot = rot_joint * quat.to_rotation_matrix().into_inner();
+            let r = p.rot * c.parent_trans;
+            let w_rel = rot * wd;
+            let w_r = p.w.cross(&r);
+            m[i] = BodyMotion {
+                rot,
+                pos: p.pos + r,
+                w: p.w + w_rel,
+                v: p.v + w_r,
+                dw: p.dw + rot * wdd + p.w.cross(&w_rel),
+                a: p.a + p.dw.cross(&r) + p.w.cross(&w_r),
+            };
+            continue;
+        }
         let (q, qd, qdd) = state.effective(c.coord, c.mimic);
         let rot_joint = if c.parent_rot_is_identity {
             p.rot

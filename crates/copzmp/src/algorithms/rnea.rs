@@ -21,6 +21,9 @@ pub struct InverseDynamics<'a> {
     /// coordinate ([`crate::model::Model::joint_names`] order). A mimic joint that follows its
     /// leader still gets its own torque here (what its constraint must transmit).
     pub joint_torques: &'a [f64],
+    /// Torques the spherical joints transmit (N·m, body axes, about the joint centre), one per
+    /// [`crate::model::Model::ball_joints`].
+    pub ball_torques: &'a [Vec3],
 }
 
 /// RNEA: base wrench and joint torques for the sample of `kin` under `gravity` (m/s², world).
@@ -59,6 +62,13 @@ pub fn inverse_dynamics<'k>(kin: &'k mut Kinematics<'_>, gravity: Vec3) -> Inver
         let c = &consts[i];
         let (f, n) = (data.force[i], data.moment[i]);
         let b = &motion[i];
+        if c.kind == 3 {
+            // Moment about the joint centre (the body origin), in body axes.
+            data.ball_torques[c.coord] = b.rot.tr_mul(&(n + f.cross(&(b.pos - p0))));
+            data.force[c.parent] += f;
+            data.moment[c.parent] += n;
+            continue;
+        }
         let rot_joint = if c.parent_rot_is_identity {
             motion[c.parent].rot
         } else {
@@ -81,5 +91,6 @@ pub fn inverse_dynamics<'k>(kin: &'k mut Kinematics<'_>, gravity: Vec3) -> Inver
     InverseDynamics {
         base_wrench: Wrench::new(data.force[0], data.moment[0], Point3::from(p0)),
         joint_torques: &data.torques,
+        ball_torques: &data.ball_torques,
     }
 }

@@ -3,6 +3,8 @@
 
 pub mod atomic;
 pub mod c3d;
+pub mod mesh;
+pub mod mjcf;
 pub mod motion;
 pub mod table;
 pub mod trial;

@@ -16,7 +16,7 @@ use crate::algorithms::differentiate::{
     Scheme,
 };
 use crate::io::table::{Table, TableError};
-use crate::model::{BaseJoint, BaseMotion, JointId, MimicMode, Model, State};
+use crate::model::{BallId, BaseJoint, BaseMotion, JointId, JointKind, MimicMode, Model, State};
 use crate::spatial::{Pose, Rotation, Vec3};
 
 /// Quaternions shorter than this are rejected rather than normalised (`docs/formats.md`).
@@ -90,6 +90,15 @@ pub enum MotionError {
         /// The norm.
         norm: f64,
     },
+    /// A motion in MuJoCo's vectors (`qpos*`, `qvel*`, `qacc*`) whose columns do not fit the
+    /// model's `nq`/`nv`.
+    #[error("{file}: {message}")]
+    MujocoColumns {
+        /// File name.
+        file: String,
+        /// What does not fit, with the expected numbers.
+        message: String,
+    },
     /// Derivatives could not be computed (e.g. too few samples for the scheme).
     #[error("{file}: differentiating `{column}`: {source}")]
     Differentiate {
@@ -147,6 +156,11 @@ fn list(names: &[String], count: usize) -> String {
     s
 }
 
+/// Column suffixes of a ball joint `<joint>.…`: its quaternion (`parent_from_body`, w first),
+/// optionally its angular velocity and acceleration in body axes (MuJoCo's `qvel`/`qacc`).
+const BALL_QUATERNION: [&str; 4] = ["qw", "qx", "qy", "qz"];
+const BALL_GROUPS: [[&str; 3]; 2] = [["wx", "wy", "wz"], ["dwx", "dwy", "dwz"]];
+
 const BASE_POSE: [&str; 7] = [
     "base.x", "base.y", "base.z", "base.qw", "base.qx", "base.qy", "base.qz",
 ];
@@ -182,6 +196,11 @@ pub struct Motion {
     q: Vec<f64>,
     v: Vec<f64>,
     a: Vec<f64>,
+    balls: usize,
+    /// Row-major `samples × balls`.
+    ball_q: Vec<Rotation>,
+    ball_v: Vec<Vec3>,
+    ball_a: Vec<Vec3>,
     provenance: MotionProvenance,
 }
 
@@ -236,8 +255,24 @@ impl Motion {
         };
         scheme.validate().map_err(|e| diff_err("time", e))?;
         let floating = model.base() == BaseJoint::Floating;
+        if table.index_of("qpos0").is_some() {
+            let named = mujoco_vectors_to_named(model, table)?;
+            return Self::from_table(model, &named, scheme);
+        }
         let joint_names: Vec<&str> = model.joint_names().collect();
         let nj = joint_names.len();
+        let ball_names: Vec<&str> = model
+            .ball_joints()
+            .iter()
+            .map(|b| b.name.as_str())
+            .collect();
+        let is_ball_column = |name: &str| {
+            name.rsplit_once('.').is_some_and(|(j, suffix)| {
+                ball_names.contains(&j)
+                    && (BALL_QUATERNION.contains(&suffix)
+                        || BALL_GROUPS.iter().flatten().any(|s| *s == suffix))
+            })
+        };
 
         // 1. Classify every column; collect unknown ones.
         let mut unknown: Vec<String> = Vec::new();
@@ -249,6 +284,7 @@ impl Motion {
                         || BASE_POSE.contains(&name.as_str())
                         || BASE_GROUPS.iter().any(|g| g.contains(&name.as_str())))
                 || joint_names.contains(&name.as_str())
+                || is_ball_column(name)
                 || name
                     .strip_suffix(".v")
                     .or_else(|| name.strip_suffix(".a"))
@@ -292,6 +328,17 @@ impl Motion {
                 (Some(_), false) => {}
             }
             position_cols.push(col);
+        }
+        for b in &ball_names {
+            for suffix in BALL_QUATERNION {
+                let c = format!("{b}.{suffix}");
+                if table.index_of(&c).is_none() {
+                    missing_count += 1;
+                    if missing.len() < MAX_NAMES_IN_ERROR {
+                        missing.push(c);
+                    }
+                }
+            }
         }
         if unknown_count > 0 || missing_count > 0 {
             return Err(MotionError::JointColumns {
@@ -337,6 +384,20 @@ impl Motion {
                     }
                 }
             }
+        }
+        let mut ball_groups: Vec<[Option<[&[f64]; 3]>; 2]> = Vec::with_capacity(ball_names.len());
+        for b in &ball_names {
+            required.extend(BALL_QUATERNION.iter().map(|s| format!("{b}.{s}")));
+            let mut g = [None, None];
+            for (k, suffixes) in BALL_GROUPS.iter().enumerate() {
+                let names = suffixes.map(|s| format!("{b}.{s}"));
+                let refs = [names[0].as_str(), names[1].as_str(), names[2].as_str()];
+                g[k] = group(table, &refs)?;
+                if g[k].is_some() {
+                    required.extend(names);
+                }
+            }
+            ball_groups.push(g);
         }
         let required_refs: Vec<&str> = required.iter().map(String::as_str).collect();
         table.require_complete(&required_refs)?;
@@ -414,6 +475,66 @@ impl Motion {
         } else {
             vec![BaseMotion::at_rest(Pose::identity()); n]
         };
+        let nb = ball_names.len();
+        let mut ball_q = vec![Rotation::identity(); n * nb];
+        let mut ball_v = vec![Vec3::zeros(); n * nb];
+        let mut ball_a = vec![Vec3::zeros(); n * nb];
+        for (k, (b, groups)) in ball_names.iter().zip(&ball_groups).enumerate() {
+            let cols: Vec<&[f64]> = BALL_QUATERNION
+                .iter()
+                .map(|s| table.column(&format!("{b}.{s}")))
+                .collect::<Result<_, _>>()?;
+            let mut comps = Vec::with_capacity(n);
+            for i in 0..n {
+                let c = [cols[0][i], cols[1][i], cols[2][i], cols[3][i]];
+                let norm = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if norm.is_nan() || norm < MIN_QUATERNION_NORM {
+                    return Err(MotionError::ZeroQuaternion {
+                        file: table.file().to_owned(),
+                        line: table.line_of_row(i),
+                        norm,
+                    });
+                }
+                comps.push(c);
+                ball_q[i * nb + k] =
+                    Rotation::from_quaternion(nalgebra::Quaternion::new(c[0], c[1], c[2], c[3]));
+            }
+            let qname = format!("{b}.qw");
+            match groups {
+                [Some(w), dw] => {
+                    let from_w = match dw {
+                        Some(_) => None,
+                        None => Some(
+                            differentiate_columns(&times, w, scheme)
+                                .map_err(|e| diff_err(&format!("{b}.wx"), e))?,
+                        ),
+                    };
+                    for i in 0..n {
+                        ball_v[i * nb + k] = Vec3::new(w[0][i], w[1][i], w[2][i]);
+                        ball_a[i * nb + k] = match (dw, &from_w) {
+                            (Some(d), _) => Vec3::new(d[0][i], d[1][i], d[2][i]),
+                            (None, Some(d)) => {
+                                Vec3::new(d[0].first[i], d[1].first[i], d[2].first[i])
+                            }
+                            (None, None) => Vec3::zeros(), // unreachable: from_w is computed
+                        };
+                    }
+                }
+                [None, dw] => {
+                    let d = angular_velocity_from_components(&times, &comps, scheme)
+                        .map_err(|e| diff_err(&qname, e))?;
+                    for i in 0..n {
+                        // ω and dω/dt in parent axes; body axes: Rᵀω and d(Rᵀω)/dt = Rᵀ dω/dt.
+                        let r = ball_q[i * nb + k];
+                        ball_v[i * nb + k] = r.inverse_transform_vector(&d.velocity[i]);
+                        ball_a[i * nb + k] = match dw {
+                            Some(c) => Vec3::new(c[0][i], c[1][i], c[2][i]),
+                            None => r.inverse_transform_vector(&d.acceleration[i]),
+                        };
+                    }
+                }
+            }
+        }
         Ok(Self {
             times,
             base,
@@ -421,6 +542,10 @@ impl Motion {
             q,
             v,
             a,
+            balls: nb,
+            ball_q,
+            ball_v,
+            ball_a,
             provenance,
         })
     }
@@ -490,9 +615,14 @@ impl Motion {
         let Some(base) = self.base.get(i) else {
             return false;
         };
-        if state.positions().len() != self.joints {
+        if state.positions().len() != self.joints || state.ball_rotations().len() != self.balls {
             return false;
         }
+        let balls = i * self.balls..(i + 1) * self.balls;
+        let (bq, bv, ba) = state.balls_mut();
+        bq.copy_from_slice(&self.ball_q[balls.clone()]);
+        bv.copy_from_slice(&self.ball_v[balls.clone()]);
+        ba.copy_from_slice(&self.ball_a[balls]);
         state.base = *base;
         let range = i * self.joints..(i + 1) * self.joints;
         let (q, v, a) = state.joints_mut();
@@ -525,6 +655,195 @@ impl Motion {
             })
             .collect()
     }
+}
+
+/// One joint of MuJoCo's `qpos`/`qvel` layout ([`mujoco_layout`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MujocoCoordinate {
+    /// The free joint of a floating base: 7 `qpos` (position, w-first quaternion), 6 `qvel`
+    /// (linear velocity of the body origin in world axes, angular velocity in body axes).
+    FreeBase,
+    /// A hinge or slide joint: 1 `qpos`, 1 `qvel`.
+    Scalar(JointId),
+    /// A ball joint: 4 `qpos` (w-first quaternion), 3 `qvel` (body axes).
+    Ball(BallId),
+}
+
+impl MujocoCoordinate {
+    /// Sizes in `qpos` and in `qvel`.
+    pub fn sizes(self) -> (usize, usize) {
+        match self {
+            Self::FreeBase => (7, 6),
+            Self::Scalar(_) => (1, 1),
+            Self::Ball(_) => (4, 3),
+        }
+    }
+}
+
+/// The joints of `model` in MuJoCo's order of `qpos` and `qvel`: the free base first (floating
+/// base), then the bodies in topological order (MuJoCo's body order for a model read by
+/// [`crate::io::mjcf`]).
+///
+/// ```
+/// use copzmp::io::motion::{mujoco_layout, MujocoCoordinate};
+/// use copzmp::model::{sample, BaseJoint};
+/// let m = sample::random_model(1, 3, BaseJoint::Floating);
+/// let l = mujoco_layout(&m);
+/// assert_eq!(l[0], MujocoCoordinate::FreeBase);
+/// assert_eq!(l.iter().map(|c| c.sizes().0).sum::<usize>(), 7 + 2);
+/// ```
+pub fn mujoco_layout(model: &Model) -> Vec<MujocoCoordinate> {
+    let mut out = Vec::with_capacity(model.bodies().len());
+    if model.base() == BaseJoint::Floating {
+        out.push(MujocoCoordinate::FreeBase);
+    }
+    for b in model.bodies() {
+        match b.joint {
+            JointKind::Revolute { joint, .. } | JointKind::Prismatic { joint, .. } => {
+                out.push(MujocoCoordinate::Scalar(joint))
+            }
+            JointKind::Spherical { ball } => out.push(MujocoCoordinate::Ball(ball)),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// Rewrites a motion in MuJoCo's vectors (`time, qpos0…, qvel0…, qacc0…`) as named columns.
+fn mujoco_vectors_to_named(model: &Model, table: &Table) -> Result<Table, MotionError> {
+    let file = table.file().to_owned();
+    let layout = mujoco_layout(model);
+    let nq: usize = layout.iter().map(|c| c.sizes().0).sum();
+    let nv: usize = layout.iter().map(|c| c.sizes().1).sum();
+    let err = |message: String| MotionError::MujocoColumns {
+        file: file.clone(),
+        message,
+    };
+    let mut extra = Vec::new();
+    for name in table.names() {
+        let ok = name == "time"
+            || [("qpos", nq), ("qvel", nv), ("qacc", nv)]
+                .iter()
+                .any(|(p, n)| {
+                    name.strip_prefix(p)
+                        .and_then(|k| k.parse::<usize>().ok())
+                        .is_some_and(|k| k < *n && format!("{p}{k}") == *name)
+                });
+        if !ok {
+            extra.push(format!("`{name}`"));
+        }
+    }
+    if !extra.is_empty() {
+        extra.truncate(MAX_NAMES_IN_ERROR);
+        return Err(err(format!(
+            "columns {} are not time or qpos0…qpos{}, qvel0…qvel{}, qacc0…qacc{} of model `{}` (nq = {nq}, nv = {nv})",
+            extra.join(", "),
+            nq.saturating_sub(1),
+            nv.saturating_sub(1),
+            nv.saturating_sub(1),
+            model.name()
+        )));
+    }
+    let vector = |prefix: &str,
+                  n: usize,
+                  required: bool|
+     -> Result<Option<Vec<&[f64]>>, MotionError> {
+        let cols: Vec<Option<&[f64]>> = (0..n)
+            .map(|k| table.optional_column(&format!("{prefix}{k}")))
+            .collect();
+        match cols.iter().position(Option::is_none) {
+            None => Ok(Some(cols.into_iter().flatten().collect())),
+            Some(_) if !required && cols.iter().all(Option::is_none) => Ok(None),
+            Some(k) => Err(err(format!(
+                "missing column `{prefix}{k}`: model `{}` has {n} (give all of {prefix}0…{prefix}{} or none)",
+                model.name(),
+                n.saturating_sub(1)
+            ))),
+        }
+    };
+    let qpos = vector("qpos", nq, true)?.unwrap_or_default();
+    let qvel = vector("qvel", nv, false)?;
+    let qacc = vector("qacc", nv, false)?;
+    let mut names: Vec<&str> = vec!["time"];
+    names.extend(
+        table
+            .names()
+            .iter()
+            .map(String::as_str)
+            .filter(|n| *n != "time"),
+    );
+    table.require_complete(&names)?;
+    let rows = table.rows();
+    let mut out_names: Vec<String> = vec!["time".into()];
+    let mut out_cols: Vec<Vec<f64>> = vec![table.column("time")?.to_vec()];
+    let mut push = |name: String, col: Vec<f64>| {
+        out_names.push(name);
+        out_cols.push(col);
+    };
+    let (mut a, mut d) = (0usize, 0usize);
+    for c in &layout {
+        match *c {
+            MujocoCoordinate::FreeBase => {
+                for (k, n) in BASE_POSE.iter().enumerate() {
+                    push((*n).into(), qpos[a + k].to_vec());
+                }
+                // World axes for the angular parts (MuJoCo gives them in body axes).
+                let rot: Vec<Rotation> = (0..rows)
+                    .map(|i| {
+                        let q = nalgebra::Quaternion::new(
+                            qpos[a + 3][i],
+                            qpos[a + 4][i],
+                            qpos[a + 5][i],
+                            qpos[a + 6][i],
+                        );
+                        if q.norm() >= MIN_QUATERNION_NORM {
+                            Rotation::from_quaternion(q)
+                        } else {
+                            Rotation::identity() // rejected with its line by from_table
+                        }
+                    })
+                    .collect();
+                for (vec, [lin, ang]) in [(&qvel, [0usize, 1]), (&qacc, [2, 3])] {
+                    let Some(v) = vec else { continue };
+                    for (k, n) in BASE_GROUPS[lin].iter().enumerate() {
+                        push((*n).into(), v[d + k].to_vec());
+                    }
+                    let world: Vec<Vec3> = (0..rows)
+                        .map(|i| rot[i] * Vec3::new(v[d + 3][i], v[d + 4][i], v[d + 5][i]))
+                        .collect();
+                    for (k, n) in BASE_GROUPS[ang].iter().enumerate() {
+                        push((*n).into(), world.iter().map(|w| w[k]).collect());
+                    }
+                }
+            }
+            MujocoCoordinate::Scalar(j) => {
+                let name = &model.joints()[j.0].name;
+                push(name.clone(), qpos[a].to_vec());
+                if let Some(v) = &qvel {
+                    push(format!("{name}.v"), v[d].to_vec());
+                }
+                if let Some(v) = &qacc {
+                    push(format!("{name}.a"), v[d].to_vec());
+                }
+            }
+            MujocoCoordinate::Ball(b) => {
+                let name = &model.ball_joints()[b.0].name;
+                for (k, s) in BALL_QUATERNION.iter().enumerate() {
+                    push(format!("{name}.{s}"), qpos[a + k].to_vec());
+                }
+                for (vec, g) in [(&qvel, 0usize), (&qacc, 1)] {
+                    let Some(v) = vec else { continue };
+                    for (k, s) in BALL_GROUPS[g].iter().enumerate() {
+                        push(format!("{name}.{s}"), v[d + k].to_vec());
+                    }
+                }
+            }
+        }
+        let (sq, sv) = c.sizes();
+        a += sq;
+        d += sv;
+    }
+    Ok(Table::from_named_columns(&file, out_names, out_cols))
 }
 
 /// An all-or-none group of three columns.

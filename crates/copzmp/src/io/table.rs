@@ -275,6 +275,21 @@ impl Table {
         })
     }
 
+    /// A complete table from named columns of equal length (e.g. columns rewritten from another
+    /// layout); `file` names it in messages.
+    pub(crate) fn from_named_columns(
+        file: &str,
+        names: Vec<String>,
+        columns: Vec<Vec<f64>>,
+    ) -> Self {
+        Self {
+            file: file.to_owned(),
+            names,
+            columns,
+            missing: Vec::new(),
+        }
+    }
+
     /// The name of the source file.
     pub fn file(&self) -> &str {
         &self.file

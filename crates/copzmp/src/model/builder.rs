@@ -1,8 +1,8 @@
 //! Programmatic construction of a [`Model`] (used by the URDF loader and the sample builder).
 
 use super::{
-    BaseJoint, Body, BodyConst, BodyId, BodyInertia, Frame, FrameId, JointId, JointInfo, JointKind,
-    Mimic, Model, ModelError,
+    BallId, BallJointInfo, BaseJoint, Body, BodyConst, BodyId, BodyInertia, Frame, FrameId,
+    JointId, JointInfo, JointKind, Mimic, Model, ModelError,
 };
 use crate::spatial::{Pose, UnitVec3, Vec3};
 use nalgebra::Matrix3;
@@ -31,6 +31,7 @@ pub struct ModelBuilder {
     bodies: Vec<Body>,
     joints: Vec<JointInfo>,
     frames: Vec<Frame>,
+    balls: Vec<BallJointInfo>,
 }
 
 impl ModelBuilder {
@@ -61,6 +62,7 @@ impl ModelBuilder {
                 body: BodyId(0),
                 body_from_frame: Pose::identity(),
             }],
+            balls: Vec::new(),
         }
     }
 
@@ -223,6 +225,49 @@ impl ModelBuilder {
         )
     }
 
+    /// Adds body `body_name` below `parent`, moved by spherical (ball) joint `joint_name` whose
+    /// centre is the joint-frame origin `parent_from_joint`; the body is also a frame. Its
+    /// orientation is a quaternion of the state ([`super::State::ball_rotations`]).
+    /// ```
+    /// use copzmp::model::{BaseJoint, BodyInertia, ModelBuilder};
+    /// use copzmp::spatial::{Point3, Pose};
+    /// let i = BodyInertia::from_components(1.0, Point3::origin(), [0.01, 0.01, 0.01, 0.0, 0.0, 0.0]);
+    /// let mut b = ModelBuilder::new("m", BaseJoint::Floating, "base", i);
+    /// let root = b.root();
+    /// let (_, ball) = b.add_spherical(root, "head", "neck", Pose::translation(0.0, 0.0, 0.3), i).unwrap();
+    /// let m = b.build().unwrap();
+    /// assert_eq!((m.ball_id("neck").unwrap(), m.joint_count()), (ball, 0));
+    /// ```
+    pub fn add_spherical(
+        &mut self,
+        parent: BodyId,
+        body_name: &str,
+        joint_name: &str,
+        parent_from_joint: Pose,
+        inertia: BodyInertia,
+    ) -> Result<(BodyId, BallId), ModelError> {
+        self.check_body(parent)?;
+        let ball = BallId(self.balls.len());
+        let body = BodyId(self.bodies.len());
+        self.bodies.push(Body {
+            name: body_name.into(),
+            parent: Some(parent),
+            parent_from_joint,
+            joint: JointKind::Spherical { ball },
+            inertia,
+        });
+        self.balls.push(BallJointInfo {
+            name: joint_name.into(),
+            body,
+        });
+        self.frames.push(Frame {
+            name: body_name.into(),
+            body,
+            body_from_frame: Pose::identity(),
+        });
+        Ok((body, ball))
+    }
+
     /// Adds the mass of a rigidly attached part, `inertia_in_body` given in the body frame
     /// (a merged fixed link).
     /// ```
@@ -268,6 +313,50 @@ impl ModelBuilder {
             body_from_frame,
         });
         Ok(FrameId(self.frames.len() - 1))
+    }
+
+    /// Moves an existing frame (e.g. the one a body gets by default) to `body_from_frame` on its
+    /// body.
+    /// ```
+    /// use copzmp::model::{BaseJoint, BodyInertia, FrameId, ModelBuilder};
+    /// use copzmp::spatial::{Point3, Pose};
+    /// let i = BodyInertia::from_components(1.0, Point3::origin(), [0.01, 0.01, 0.01, 0.0, 0.0, 0.0]);
+    /// let mut b = ModelBuilder::new("m", BaseJoint::Floating, "base", i);
+    /// b.move_frame(FrameId(0), Pose::translation(0.0, 0.0, 0.1)).unwrap();
+    /// assert!(b.move_frame(FrameId(5), Pose::identity()).is_err());
+    /// assert_eq!(b.build().unwrap().frames()[0].body_from_frame.translation.z, 0.1);
+    /// ```
+    pub fn move_frame(&mut self, frame: FrameId, body_from_frame: Pose) -> Result<(), ModelError> {
+        let len = self.frames.len();
+        let f = self.frames.get_mut(frame.0).ok_or(ModelError::BadIndex {
+            what: "frame",
+            index: frame.0,
+            len,
+        })?;
+        f.body_from_frame = body_from_frame;
+        Ok(())
+    }
+
+    /// The number of frames added so far (the id of the next one).
+    /// ```
+    /// use copzmp::model::{BaseJoint, BodyInertia, ModelBuilder};
+    /// use copzmp::spatial::Point3;
+    /// let i = BodyInertia::from_components(1.0, Point3::origin(), [0.01, 0.01, 0.01, 0.0, 0.0, 0.0]);
+    /// assert_eq!(ModelBuilder::new("m", BaseJoint::Floating, "base", i).frame_count(), 1);
+    /// ```
+    pub fn frame_count(&self) -> usize {
+        self.frames.len()
+    }
+
+    /// Whether a frame of that name exists so far.
+    /// ```
+    /// use copzmp::model::{BaseJoint, BodyInertia, ModelBuilder};
+    /// use copzmp::spatial::Point3;
+    /// let i = BodyInertia::from_components(1.0, Point3::origin(), [0.01, 0.01, 0.01, 0.0, 0.0, 0.0]);
+    /// assert!(ModelBuilder::new("m", BaseJoint::Floating, "base", i).has_frame("base"));
+    /// ```
+    pub fn has_frame(&self, name: &str) -> bool {
+        self.frames.iter().any(|f| f.name == name)
     }
 
     /// Makes `joint` a mimic of `leader`: `q = multiplier · q_leader + offset`.
@@ -328,6 +417,27 @@ impl ModelBuilder {
         self.bodies.get(body.0).map_or(0.0, |b| b.inertia.mass)
     }
 
+    /// Total mass so far, kg.
+    /// ```
+    /// use copzmp::model::{BaseJoint, BodyInertia, ModelBuilder};
+    /// use copzmp::spatial::Point3;
+    /// let i = BodyInertia::from_components(2.0, Point3::origin(), [0.01, 0.01, 0.01, 0.0, 0.0, 0.0]);
+    /// let mut b = ModelBuilder::new("m", BaseJoint::Floating, "base", i);
+    /// b.scale_masses(1.5);
+    /// assert_eq!(b.total_mass(), 3.0);
+    /// ```
+    pub fn total_mass(&self) -> f64 {
+        self.bodies.iter().map(|b| b.inertia.mass).sum()
+    }
+
+    /// Multiplies every mass and inertia by `factor` (MJCF `compiler settotalmass`).
+    pub fn scale_masses(&mut self, factor: f64) {
+        for b in &mut self.bodies {
+            b.inertia.mass *= factor;
+            b.inertia.inertia_at_com *= factor;
+        }
+    }
+
     /// The joint of that name added so far.
     /// ```
     /// use copzmp::model::{BaseJoint, BodyInertia, ModelBuilder};
@@ -362,7 +472,16 @@ impl ModelBuilder {
                 });
             }
         }
-        let mut seen = HashSet::new();
+        let mut seen: HashSet<&str> = self.balls.iter().map(|b| b.name.as_str()).collect();
+        if seen.len() < self.balls.len() {
+            let mut names = HashSet::new();
+            if let Some(b) = self.balls.iter().find(|b| !names.insert(b.name.as_str())) {
+                return Err(ModelError::DuplicateName {
+                    source_name: src.clone(),
+                    name: b.name.clone(),
+                });
+            }
+        }
         for (i, j) in self.joints.iter().enumerate() {
             if !seen.insert(j.name.as_str()) {
                 return Err(ModelError::DuplicateName {
@@ -417,8 +536,9 @@ impl ModelBuilder {
                     JointKind::Root => (0u8, Vec3::zeros(), 0usize),
                     JointKind::Revolute { axis, joint } => (1, axis.into_inner(), joint.0),
                     JointKind::Prismatic { axis, joint } => (2, axis.into_inner(), joint.0),
+                    JointKind::Spherical { ball } => (3, Vec3::z(), ball.0),
                 };
-                let mimic = if kind == 0 {
+                let mimic = if kind == 0 || kind == 3 {
                     None
                 } else {
                     self.joints[coord]
@@ -460,6 +580,7 @@ impl ModelBuilder {
             bodies: self.bodies,
             joints: self.joints,
             frames: self.frames,
+            balls: self.balls,
             total_mass,
             consts,
         })

@@ -52,6 +52,8 @@ pub struct Data {
     pub(crate) moment: Vec<Vec3>,
     /// RNEA: joint torques/forces, one per coordinate.
     pub(crate) torques: Vec<f64>,
+    /// RNEA: ball-joint torques, body axes, one per ball joint.
+    pub(crate) ball_torques: Vec<Vec3>,
 }
 
 impl Data {
@@ -68,6 +70,7 @@ impl Data {
             force: vec![Vec3::zeros(); n],
             moment: vec![Vec3::zeros(); n],
             torques: vec![0.0; model.joint_count()],
+            ball_torques: vec![Vec3::zeros(); model.balls.len()],
         }
     }
 

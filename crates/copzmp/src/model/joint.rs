@@ -1,6 +1,6 @@
 //! Joints: how a body moves relative to its parent.
 
-use super::JointId;
+use super::{BallId, JointId};
 use crate::spatial::UnitVec3;
 
 /// How the root body moves relative to the world.
@@ -35,6 +35,15 @@ pub enum JointKind {
         axis: UnitVec3,
         /// The joint's coordinate.
         joint: JointId,
+    },
+    /// Rotation of any orientation about the joint-frame origin (MJCF `ball`, URDF has none):
+    /// the body frame is the joint frame rotated by the unit quaternion
+    /// [`super::State::ball_rotations`]`[ball]`; its velocity and acceleration are the angular
+    /// velocity of the body relative to its parent and that vector's time derivative, both in
+    /// **body axes** (MuJoCo's `qvel`/`qacc` of a ball joint).
+    Spherical {
+        /// The ball joint's index in the state's ball arrays.
+        ball: BallId,
     },
 }
 

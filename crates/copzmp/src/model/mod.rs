@@ -78,6 +78,12 @@ pub struct BodyId(pub usize);
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct JointId(pub usize);
 
+/// Index of a spherical (ball) joint in [`Model::ball_joints`], which is also the index of its
+/// quaternion, angular velocity and angular acceleration in a [`State`]
+/// ([`State::ball_rotations`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct BallId(pub usize);
+
 /// Index of a named frame in [`Model::frames`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct FrameId(pub usize);
@@ -281,6 +287,15 @@ pub struct JointInfo {
     pub mimic: Option<Mimic>,
 }
 
+/// A spherical (ball) joint: three rotational degrees of freedom, a quaternion in the state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BallJointInfo {
+    /// Joint name.
+    pub name: String,
+    /// The body this joint moves.
+    pub body: BodyId,
+}
+
 /// Per-body constants laid out for the per-sample loops (rotation matrices, flags).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct BodyConst {
@@ -288,7 +303,7 @@ pub(crate) struct BodyConst {
     pub parent_rot: Matrix3<f64>,
     pub parent_rot_is_identity: bool,
     pub parent_trans: Vec3,
-    /// 0 root, 1 revolute, 2 prismatic.
+    /// 0 root, 1 revolute, 2 prismatic, 3 spherical.
     pub kind: u8,
     /// Axis in the joint (= child body) frame, unit.
     pub axis: Vec3,
@@ -296,7 +311,8 @@ pub(crate) struct BodyConst {
     pub axis_index: u8,
     /// +1 or −1: the sign of the coordinate axis (1 for a generic axis).
     pub axis_sign: f64,
-    /// Coordinate index of the joint moving this body (unused for the root).
+    /// Coordinate index of the joint moving this body (ball index for a spherical joint; unused
+    /// for the root).
     pub coord: usize,
     /// Mimic: leader coordinate, multiplier, offset.
     pub mimic: Option<(usize, f64, f64)>,
@@ -315,6 +331,7 @@ pub struct Model {
     pub(crate) bodies: Vec<Body>,
     pub(crate) joints: Vec<JointInfo>,
     pub(crate) frames: Vec<Frame>,
+    pub(crate) balls: Vec<BallJointInfo>,
     pub(crate) total_mass: f64,
     pub(crate) consts: Vec<BodyConst>,
 }
@@ -474,6 +491,34 @@ impl Model {
             .position(|f| f.name == name)
             .map(FrameId)
             .ok_or_else(|| ModelError::UnknownFrame {
+                model: self.name.clone(),
+                name: name.to_owned(),
+            })
+    }
+
+    /// The spherical (ball) joints, in the order of their quaternions in a [`State`] (none in a
+    /// URDF model).
+    /// ```
+    /// use copzmp::model::{sample, BaseJoint};
+    /// let m = sample::random_model(1, 4, BaseJoint::Floating);
+    /// assert!(m.ball_joints().is_empty());
+    /// ```
+    pub fn ball_joints(&self) -> &[BallJointInfo] {
+        &self.balls
+    }
+
+    /// The ball joint of that name; the error names it.
+    /// ```
+    /// use copzmp::model::{sample, BaseJoint};
+    /// let m = sample::random_model(1, 4, BaseJoint::Floating);
+    /// assert!(m.ball_id("neck").unwrap_err().to_string().contains("`neck`"));
+    /// ```
+    pub fn ball_id(&self, name: &str) -> Result<BallId, ModelError> {
+        self.balls
+            .iter()
+            .position(|j| j.name == name)
+            .map(BallId)
+            .ok_or_else(|| ModelError::UnknownJoint {
                 model: self.name.clone(),
                 name: name.to_owned(),
             })

@@ -1,7 +1,7 @@
 //! The per-sample input: base motion and joint positions, velocities, accelerations.
 
 use super::{JointId, Model};
-use crate::spatial::{Pose, Vec3};
+use crate::spatial::{Pose, Rotation, Vec3};
 
 /// Motion of the root link frame in the world (floating base; ignored with a fixed base).
 /// The motion-file convention of `docs/formats.md`: velocities in **world axes**.
@@ -62,6 +62,14 @@ pub enum StateError {
         /// Coordinates of the state.
         found: usize,
     },
+    /// The state has another number of ball joints than the model.
+    #[error("the state has {found} ball joints but the model has {expected}")]
+    WrongBallCount {
+        /// Ball joints of the model.
+        expected: usize,
+        /// Ball joints of the state.
+        found: usize,
+    },
     /// The [`super::Data`] workspace was made for another model.
     #[error("the workspace has {found} bodies but the model has {expected}: make it with Data::new(&model)")]
     DataMismatch {
@@ -89,8 +97,9 @@ pub enum StateError {
 }
 
 /// One sample of motion: base motion plus one position, velocity and acceleration per joint
-/// coordinate (order of [`Model::joint_names`]). Sized once from the model; refilling it
-/// allocates nothing.
+/// coordinate (order of [`Model::joint_names`]) and, per spherical joint (order of
+/// [`Model::ball_joints`]), a unit quaternion, an angular velocity and an angular acceleration
+/// (body axes). Sized once from the model; refilling it allocates nothing.
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
     /// Floating-base motion (ignored by a fixed-base model).
@@ -102,6 +111,9 @@ pub struct State {
     follow: Vec<bool>,
     /// Per joint: is it a mimic joint at all.
     is_mimic: Vec<bool>,
+    ball_q: Vec<Rotation>,
+    ball_v: Vec<Vec3>,
+    ball_a: Vec<Vec3>,
 }
 
 impl State {
@@ -123,7 +135,64 @@ impl State {
             a: vec![0.0; n],
             follow: is_mimic.clone(),
             is_mimic,
+            ball_q: vec![Rotation::identity(); model.balls.len()],
+            ball_v: vec![Vec3::zeros(); model.balls.len()],
+            ball_a: vec![Vec3::zeros(); model.balls.len()],
         }
+    }
+
+    /// Ball-joint orientations: `joint_from_body` as a unit quaternion, one per
+    /// [`Model::ball_joints`] (identity in a new state).
+    /// ```
+    /// use copzmp::model::{BaseJoint, BodyInertia, ModelBuilder, State};
+    /// use copzmp::spatial::{Point3, Pose, Rotation};
+    /// let i = BodyInertia::from_components(1.0, Point3::origin(), [0.01, 0.01, 0.01, 0.0, 0.0, 0.0]);
+    /// let mut b = ModelBuilder::new("m", BaseJoint::Fixed, "base", i);
+    /// let root = b.root();
+    /// b.add_spherical(root, "head", "neck", Pose::identity(), i).unwrap();
+    /// let m = b.build().unwrap();
+    /// let mut s = State::new(&m);
+    /// assert_eq!(s.ball_rotations(), &[Rotation::identity()]);
+    /// s.ball_rotations_mut()[0] = Rotation::from_euler_angles(0.1, 0.0, 0.0);
+    /// s.ball_velocities_mut()[0].x = 1.0;  // rad/s about the body x axis
+    /// s.ball_accelerations_mut()[0].y = 2.0;
+    /// assert_eq!((s.ball_velocities()[0].x, s.ball_accelerations()[0].y), (1.0, 2.0));
+    /// ```
+    pub fn ball_rotations(&self) -> &[Rotation] {
+        &self.ball_q
+    }
+    /// Ball-joint orientations, mutable (keep them unit quaternions).
+    pub fn ball_rotations_mut(&mut self) -> &mut [Rotation] {
+        &mut self.ball_q
+    }
+    /// Ball-joint angular velocities of the body relative to its parent, rad/s, **body axes**
+    /// (MuJoCo's `qvel` of a ball joint).
+    pub fn ball_velocities(&self) -> &[Vec3] {
+        &self.ball_v
+    }
+    /// Ball-joint angular velocities, mutable.
+    pub fn ball_velocities_mut(&mut self) -> &mut [Vec3] {
+        &mut self.ball_v
+    }
+    /// Time derivatives of the components of [`State::ball_velocities`], rad/s², body axes
+    /// (MuJoCo's `qacc` of a ball joint).
+    pub fn ball_accelerations(&self) -> &[Vec3] {
+        &self.ball_a
+    }
+    /// Ball-joint angular accelerations, mutable.
+    pub fn ball_accelerations_mut(&mut self) -> &mut [Vec3] {
+        &mut self.ball_a
+    }
+
+    /// The three ball-joint arrays at once (orientations, velocities, accelerations), mutable.
+    pub fn balls_mut(&mut self) -> (&mut [Rotation], &mut [Vec3], &mut [Vec3]) {
+        (&mut self.ball_q, &mut self.ball_v, &mut self.ball_a)
+    }
+
+    /// Ball joint `b`: orientation, velocity, acceleration (for the per-sample loops).
+    #[inline]
+    pub(crate) fn ball(&self, b: usize) -> (&Rotation, &Vec3, &Vec3) {
+        (&self.ball_q[b], &self.ball_v[b], &self.ball_a[b])
     }
 
     /// Joint positions, rad or m.
@@ -260,6 +329,13 @@ impl State {
             return Err(StateError::WrongSize {
                 expected: n,
                 found: self.q.len(),
+            });
+        }
+        let nb = model.balls.len();
+        if self.ball_q.len() != nb || self.ball_v.len() != nb || self.ball_a.len() != nb {
+            return Err(StateError::WrongBallCount {
+                expected: nb,
+                found: self.ball_q.len(),
             });
         }
         Ok(())

@@ -1,0 +1,3 @@
+<mujoco model="a">
+  <include file="include_loop_b.xml"/>
+</mujoco>

@@ -1,0 +1,3 @@
+<mujoco model="b">
+  <include file="include_loop_a.xml"/>
+</mujoco>

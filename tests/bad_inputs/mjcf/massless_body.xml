@@ -1,0 +1,11 @@
+<mujoco model="bad">
+  <worldbody>
+    <body name="pelvis" pos="0 0 1">
+      <freejoint name="root"/>
+      <geom type="sphere" size="0.1"/>
+      <body name="leg">
+        <joint name="hip"/>
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
