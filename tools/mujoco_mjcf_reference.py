@@ -12,6 +12,9 @@ records, at 20 instants with a floor contact:
     the free joint (M qacc + bias = J^T f on the root dofs, mj_rne), to 1e-8;
   - the floor plane and the CoP of those contact forces on it (eq. 13 of Sardain & Bessonnet):
     the model ZMP must equal it.
+(features: tests/data/mjcf/features/features.xml, our own model with every construct the reader
+supports: ball, slide and multi-joint bodies, ref, frame, childclass, include, euler with
+eulerseq, xyaxes, zaxis, axisangle, fromto, an OBJ mesh, geom groups)
 and, at the first sample of the flat floor: the total mass, the mass, world CoM and world inertia
 (about the CoM) of every group of MuJoCo bodies that copzmp merges into one body (a body with
 joints and its jointless descendants), and the subtree mass and CoM of every body with joints.
@@ -41,6 +44,7 @@ def dm_suite():
 
 def models():
     return [
+        ("features", os.path.join(OUT, "features", "features.xml"), "floor"),
         ("biped", os.path.join(ROOT, "examples", "biped", "scene_flat.xml"), "floor"),
         ("humanoid", os.path.join(dm_suite(), "humanoid.xml"), "floor"),
         ("humanoid_CMU", os.path.join(dm_suite(), "humanoid_CMU.xml"), "floor"),
@@ -52,7 +56,13 @@ def compile_scene(path, floor, tilt_deg):
     g = spec.geom(floor)
     a = np.radians(tilt_deg) / 2
     g.quat = [np.cos(a), np.sin(a), 0.0, 0.0]  # about the world x axis
-    return spec.compile()
+    m = spec.compile()
+    # The constraint solver optimises qacc; the reported forces satisfy Newton's law with it only
+    # at convergence: solve to rounding (MuJoCo's default tolerance 1e-8 leaves ~1e-6 N).
+    m.opt.solver = mujoco.mjtSolver.mjSOL_NEWTON
+    m.opt.tolerance = 1e-15
+    m.opt.iterations = 200
+    return m
 
 
 def root_body(m):
@@ -95,7 +105,10 @@ def newton_residual(m, d, force, moment, root, dof):
 def groups(m):
     """For every body: the body with joints (or the root) that copzmp merges it into."""
     owner = {}
+    robot = root_body(m)[0]
     for b in range(1, m.nbody):
+        if m.body_rootid[b] != robot:
+            continue  # static bodies of the worldbody: terrain
         a = b
         while m.body_jntnum[a] == 0 and m.body_parentid[a] != 0:
             a = m.body_parentid[a]
@@ -105,7 +118,7 @@ def groups(m):
 
 def model_reference(m, d):
     owner = groups(m)
-    out = {"total_mass": float(sum(m.body_mass[1:])), "groups": [], "subtrees": []}
+    out = {"total_mass": float(m.body_subtreemass[root_body(m)[0]]), "groups": [], "subtrees": []}
     moving = sorted(set(owner.values()))
     for g in moving:
         members = [b for b in owner if owner[b] == g]

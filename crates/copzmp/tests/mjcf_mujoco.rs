@@ -35,7 +35,7 @@ fn v3(v: &Value) -> Vec3 {
     )
 }
 
-fn check_model(name: &str, xml: &Path) {
+fn check_model(name: &str, xml: &Path, tolerance: f64) {
     let reference: Value = serde_json::from_str(
         &std::fs::read_to_string(data_dir().join(format!("{name}.json"))).unwrap(),
     )
@@ -109,13 +109,13 @@ fn check_model(name: &str, xml: &Path) {
             let (f_ref, m_ref) = (v3(&s["gi_force"]), v3(&s["gi_moment_origin"]));
             let scale = f_ref.norm().max(1.0);
             assert!(
-                (gi.force - f_ref).norm() < 1e-9 * scale,
+                (gi.force - f_ref).norm() < tolerance * scale,
                 "{name} {floor} #{i}: force {} vs {f_ref}",
                 gi.force
             );
             let m0 = gi.moment_at(&Point3::origin());
             assert!(
-                (m0 - m_ref).norm() < 1e-9 * scale,
+                (m0 - m_ref).norm() < tolerance * scale,
                 "{name} {floor} #{i}: moment {m0} vs {m_ref}"
             );
             let zmp = zero_moment_point(&gi, &plane, 1.0).unwrap();
@@ -129,7 +129,7 @@ fn check_model(name: &str, xml: &Path) {
             );
 
             if floor == "flat" && i == 0 {
-                check_bodies(name, &model, &kin, &reference);
+                check_bodies(name, &model, &kin, &reference, tolerance);
             }
         }
         println!(
@@ -144,10 +144,11 @@ fn check_bodies(
     model: &Model,
     kin: &copzmp::algorithms::kinematics::Kinematics,
     reference: &Value,
+    tolerance: f64,
 ) {
     let close = |a: Vec3, b: Vec3, scale: f64, what: &str, frame: &str| {
         assert!(
-            (a - b).norm() <= MODEL_TOLERANCE * scale.max(1.0),
+            (a - b).norm() <= tolerance * scale.max(1.0),
             "{name}: {what} of {frame}: {a} vs {b}"
         );
     };
@@ -177,8 +178,9 @@ fn check_bodies(
         let b = &model.bodies()[body.0];
         let mass = g["mass"].as_f64().unwrap();
         assert!(
-            (b.inertia.mass - mass).abs() <= MODEL_TOLERANCE * mass.max(1.0),
-            "{name}: mass of {frame}"
+            (b.inertia.mass - mass).abs() <= tolerance * mass.max(1.0),
+            "{name}: mass of {frame}: {} vs {mass}",
+            b.inertia.mass
         );
         if mass > 0.0 {
             let bp = kin.body_pose(body);
@@ -200,7 +202,7 @@ fn check_bodies(
             let iref = nalgebra::Matrix3::from_row_slice(&reference);
             let scale = iref.norm().max(1e-6);
             assert!(
-                (iw - iref).norm() <= 1e-8 * scale,
+                (iw - iref).norm() <= tolerance * 10.0 * scale,
                 "{name}: world inertia of {frame}: {iw} vs {iref}"
             );
         }
@@ -226,7 +228,7 @@ fn check_bodies(
         }
         let mass = s["mass"].as_f64().unwrap();
         assert!(
-            (m - mass).abs() <= MODEL_TOLERANCE * mass.max(1.0),
+            (m - mass).abs() <= tolerance * mass.max(1.0),
             "{name}: subtree mass of {frame}"
         );
         if m > 0.0 {
@@ -235,10 +237,23 @@ fn check_bodies(
     }
 }
 
+/// Our own model with every construct the reader supports (ball, slide and multi-joint bodies,
+/// `ref`, `frame`, `childclass`, `include`, `eulerseq`, `xyaxes`, `zaxis`, `axisangle`, `fromto`,
+/// an OBJ mesh, geom groups). The mesh's vertices are exact in single precision, as MuJoCo
+/// stores them in `float` (others would differ by ~1e-8 relative in mass).
+#[test]
+fn feature_model_matches_mujoco() {
+    check_model(
+        "features",
+        &data_dir().join("features/features.xml"),
+        MODEL_TOLERANCE,
+    );
+}
+
 #[test]
 fn biped_matches_mujoco() {
     let xml = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/biped/scene_flat.xml");
-    check_model("biped", &xml);
+    check_model("biped", &xml, MODEL_TOLERANCE);
 }
 
 fn dm_control(name: &str) {
@@ -251,7 +266,7 @@ fn dm_control(name: &str) {
         println!("skipped {name}: {} does not exist", xml.display());
         return;
     }
-    check_model(name, &xml);
+    check_model(name, &xml, MODEL_TOLERANCE);
 }
 
 #[test]

@@ -482,18 +482,19 @@ impl<'a> Loader<'a> {
                         loader.compiler.eulerseq = [b[0], b[1], b[2]];
                     }
                     "inertiafromgeom" => {
-                        loader.compiler.from_geom =
-                            match v.as_str() {
-                                "true" => FromGeom::True,
-                                "false" => FromGeom::False,
-                                "auto" => FromGeom::Auto,
-                                _ => return Err(loader.err(
+                        loader.compiler.from_geom = match v.as_str() {
+                            "true" => FromGeom::True,
+                            "false" => FromGeom::False,
+                            "auto" => FromGeom::Auto,
+                            _ => {
+                                return Err(loader.err(
                                     c,
                                     format!(
                                         "inertiafromgeom must be true, false or auto, not `{v}`"
                                     ),
-                                )),
+                                ))
                             }
+                        }
                     }
                     "inertiagrouprange" => {
                         let [a, b] = loader.numbers::<2>(c, k, v)?;
