@@ -10,13 +10,15 @@ use copzmp::algorithms::zmp_series::{
 };
 use copzmp::balance::DEFAULT_MIN_NORMAL_FORCE;
 use copzmp::io::motion::Motion;
+use copzmp::io::robot::load_robot;
 use copzmp::model::segments::{SegmentModel, SegmentMotion};
-use copzmp::model::{BaseJoint, Model, UrdfOptions};
+use copzmp::model::BaseJoint;
 use copzmp::spatial::{Plane, Point3, Vec3};
 
 const EXAMPLES: &str = "\
 Examples:
   copzmp zmp --model robot.urdf --motion motion.csv -o zmp.csv
+  copzmp zmp --model humanoid.xml --motion qpos.csv -o zmp.csv   (MJCF; MuJoCo's qpos/qvel/qacc)
   copzmp zmp --model arm.urdf --fixed-base --motion arm.csv --plane 0,0,0.1,0,0,1 -o zmp.csv
   copzmp zmp --segments segments.toml --motion capture.csv --differentiate savgol:21:3 -o zmp.csv
 
@@ -28,8 +30,9 @@ zmp.x..z, status (`ok`, or why the ZMP is undefined, e.g. `no_contact`: its cell
 #[command(after_help = EXAMPLES)]
 #[command(group = clap::ArgGroup::new("body").required(true).args(["model", "segments"]))]
 pub struct Args {
-    /// URDF of the robot (with `--motion` a motion file: base pose and joint columns).
-    #[arg(long, value_name = "URDF")]
+    /// URDF or MJCF (MuJoCo XML, told by its `<mujoco>` root) of the robot (with `--motion` a
+    /// motion file: base pose and joint columns, or MuJoCo's `qpos*`, `qvel*`, `qacc*`).
+    #[arg(long, value_name = "URDF|MJCF")]
     model: Option<PathBuf>,
     /// Segment file (TOML; with `--motion` a segment motion file).
     #[arg(long, value_name = "TOML")]
@@ -91,8 +94,12 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         } else {
             BaseJoint::Floating
         };
-        let model = Model::from_urdf_file_with(urdf, &UrdfOptions::with_base(base))
+        let robot = load_robot(urdf, base)
             .with_context(|| format!("reading the model {}", urdf.display()))?;
+        for note in &robot.notes {
+            eprintln!("{}: note: {note}", urdf.display());
+        }
+        let model = robot.model;
         let motion =
             Motion::read_csv(&model, &args.motion, scheme).context("reading the motion file")?;
         zmp_series(&model, &motion, &options).context("computing the ZMP")?
@@ -102,7 +109,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .context("reading the segment motion file")?;
         zmp_series_of_segments(&model, &motion, &options).context("computing the ZMP")?
     } else {
-        bail!("give --model URDF or --segments TOML");
+        bail!("give --model URDF|MJCF or --segments TOML");
     };
     copzmp::io::atomic::write_atomically(&args.output, |w| write_zmp_csv(w, &series))
         .with_context(|| format!("writing {}", args.output.display()))?;

@@ -334,3 +334,77 @@ fn a_fixed_base_robot_ignores_base_columns() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// An MJCF model (told by its `<mujoco>` root) with a motion in MuJoCo's own vectors: the ZMP of
+/// every sample is the CoP of MuJoCo's contact forces on the tilted floor
+/// (crates/copzmp/tests/data/mjcf, tools/mujoco_mjcf_reference.py).
+#[test]
+fn mjcf_model_with_mujoco_vectors_gives_mujocos_cop() {
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../copzmp/tests/data/mjcf");
+    let reference: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(data.join("features.json")).unwrap())
+            .unwrap();
+    let tilted = &reference["tilted"];
+    let plane: Vec<String> = tilted["plane"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| format!("{}", x.as_f64().unwrap()))
+        .collect();
+    let dir = scratch("mjcf");
+    let out = dir.join("zmp.csv");
+    let o = copzmp(&[
+        "zmp",
+        "--model",
+        data.join("features/features.xml").to_str().unwrap(),
+        "--motion",
+        data.join("features_tilted.csv").to_str().unwrap(),
+        "--plane",
+        &plane.join(","),
+        "-o",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(stderr.contains("note: ignored: actuator"), "{stderr}");
+    let (header, body) = rows(&out);
+    let samples = tilted["samples"].as_array().unwrap();
+    assert_eq!(body.len(), samples.len());
+    for (row, s) in body.iter().zip(samples) {
+        assert_eq!(cell(&header, row, "status"), "ok");
+        let cop = s["cop"].as_array().unwrap();
+        for (k, axis) in ["zmp.x", "zmp.y", "zmp.z"].iter().enumerate() {
+            let d = (num(&header, row, axis) - cop[k].as_f64().unwrap()).abs();
+            assert!(d < 1e-9, "{axis}: {d:e} m from MuJoCo's CoP");
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A bad MJCF file: exit code 2 and a message naming the file, the line and the element.
+#[test]
+fn bad_mjcf_names_file_line_and_element() {
+    let dir = scratch("bad-mjcf");
+    let xml = write(
+        &dir,
+        "bad.xml",
+        "<mujoco>\n<worldbody>\n<body name=\"b\">\n<freejoint/>\n<geom size=\"0.1\"/>\n<body name=\"c\">\n<joint name=\"j\" type=\"screw\"/>\n<geom size=\"0.1\"/>\n</body>\n</body>\n</worldbody>\n</mujoco>\n",
+    );
+    let motion = write(&dir, "m.csv", "time,qpos0\n0,0\n");
+    let o = copzmp(&[
+        "zmp",
+        "--model",
+        &xml,
+        "--motion",
+        &motion,
+        "-o",
+        dir.join("o.csv").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        stderr.contains("bad.xml:7: <joint name=\"j\">") && stderr.contains("`screw`"),
+        "{stderr}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -6,5 +6,6 @@ pub mod c3d;
 pub mod mesh;
 pub mod mjcf;
 pub mod motion;
+pub mod robot;
 pub mod table;
 pub mod trial;
