@@ -19,7 +19,7 @@ and, at the first sample of the flat floor: the total mass, the mass, world CoM 
 (about the CoM) of every group of MuJoCo bodies that copzmp merges into one body (a body with
 joints and its jointless descendants), and the subtree mass and CoM of every body with joints.
 
-Usage:  python3 tools/mujoco_mjcf_reference.py   (needs mujoco==4.0.1 and dm-control)
+Usage:  python3 tools/mujoco_mjcf_reference.py   (needs mujoco==4.0.1 and dm-control==1.0.52, as .ci/run)
 Output: crates/copzmp/tests/data/mjcf/<model>_<floor>.csv and <model>.json
 """
 import json

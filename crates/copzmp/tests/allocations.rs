@@ -9,7 +9,7 @@ mod multibody;
 
 use copzmp::algorithms::{centroidal, com, kinematics::forward_kinematics, rnea::inverse_dynamics};
 use copzmp::balance::{zero_moment_point, STANDARD_GRAVITY};
-use copzmp::model::{sample, Data, State};
+use copzmp::model::{sample, Data, Model, State};
 use copzmp::spatial::Plane;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -94,4 +94,44 @@ fn per_sample_path_allocates_nothing() {
     let during = allocations() - before;
     assert!(checksum.is_finite());
     assert_eq!(during, 0, "{during} heap allocations in 200 samples");
+}
+
+/// The same for an MJCF model with ball joints, reading its motion from MuJoCo's vectors.
+#[test]
+fn per_sample_path_of_an_mjcf_model_with_ball_joints_allocates_nothing() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mjcf");
+    let model = Model::from_mjcf_file(dir.join("features/features.xml")).unwrap();
+    assert_eq!(model.ball_joints().len(), 2);
+    let motion = copzmp::io::motion::Motion::read_csv(
+        &model,
+        &dir.join("features_flat.csv"),
+        copzmp::algorithms::differentiate::Scheme::CentralDifference,
+    )
+    .unwrap();
+    let sole = model.frame_id("l_sole").unwrap();
+    let floor = Plane::horizontal(0.0);
+    let mut data = Data::new(&model);
+    let mut state = motion.new_state(&model);
+    let before = allocations();
+    let mut checksum = 0.0;
+    for k in 0..motion.len() {
+        assert!(motion.fill_state(k, &mut state));
+        let mut kin = forward_kinematics(&model, &mut data, &state).unwrap();
+        let pose = kin.frame_pose(sole);
+        let gi = centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY);
+        let zmp = zero_moment_point(&gi, &floor, 5.0);
+        let id = inverse_dynamics(&mut kin, STANDARD_GRAVITY);
+        checksum += pose.translation.vector.x
+            + zmp.map_or(0.0, |z| z.point.x)
+            + id.ball_torques[1].x
+            + id.base_wrench.force.z;
+    }
+    let during = allocations() - before;
+    assert!(checksum.is_finite());
+    assert_eq!(
+        during,
+        0,
+        "{during} heap allocations in {} samples",
+        motion.len()
+    );
 }
