@@ -172,7 +172,7 @@ pub fn load_str(text: &str, source_name: &str) -> Result<Mjcf, MjcfError> {
         dir,
         includes: 0,
     };
-    let root = reader.parse_document(text, 0, &mut vec![canonical(Path::new(source_name))])?;
+    let root = reader.parse_document(text, 0, 0, &mut vec![canonical(Path::new(source_name))])?;
     if root.name != "mujoco" {
         return Err(MjcfError::Xml {
             file: source_name.to_owned(),
@@ -231,6 +231,7 @@ impl Reader {
         &mut self,
         text: &str,
         file: usize,
+        depth: usize,
         stack: &mut Vec<PathBuf>,
     ) -> Result<El, MjcfError> {
         let opts = roxmltree::ParsingOptions {
@@ -242,7 +243,7 @@ impl Reader {
                 file: self.files[file].clone(),
                 message: e.to_string(),
             })?;
-        self.convert(&doc, doc.root_element(), file, 0, stack)
+        self.convert(&doc, doc.root_element(), file, depth, stack)
     }
 
     fn convert(
@@ -270,7 +271,7 @@ impl Reader {
         for child in node.children().filter(|n| n.is_element()) {
             if child.tag_name().name() == "include" {
                 let inc = self.convert(doc, child, file, depth + 1, stack)?;
-                el.children.extend(self.include(&inc, depth, stack)?);
+                el.children.extend(self.include(&inc, depth + 1, stack)?);
             } else {
                 el.children
                     .push(self.convert(doc, child, file, depth + 1, stack)?);
@@ -309,7 +310,7 @@ impl Reader {
         self.files.push(path.display().to_string());
         let file = self.files.len() - 1;
         stack.push(canon);
-        let root = self.parse_document(&text, file, stack)?;
+        let root = self.parse_document(&text, file, depth, stack)?;
         stack.pop();
         if root.name != "mujoco" {
             return Err(self.err(
@@ -321,7 +322,6 @@ impl Reader {
                 ),
             ));
         }
-        let _ = depth;
         Ok(root.children)
     }
 }
@@ -528,7 +528,7 @@ impl<'a> Loader<'a> {
         // Default classes.
         let mut classes = HashMap::new();
         for d in root.children.iter().filter(|c| c.name == "default") {
-            loader.default_class(d, &Class::default(), true, &mut classes, 0)?;
+            loader.default_class(d, &Class::default(), true, &mut classes)?;
         }
         classes.entry("main".to_owned()).or_default();
         loader.classes = classes;
@@ -579,7 +579,6 @@ impl<'a> Loader<'a> {
         parent: &Class,
         top: bool,
         out: &mut HashMap<String, Class>,
-        depth: usize,
     ) -> Result<(), MjcfError> {
         let name = match d.attr("class") {
             Some(c) => c.to_owned(),
@@ -602,7 +601,7 @@ impl<'a> Loader<'a> {
             }
         }
         for c in d.children.iter().filter(|c| c.name == "default") {
-            self.default_class(c, &class, false, out, depth + 1)?;
+            self.default_class(c, &class, false, out)?;
         }
         out.insert(name, class);
         Ok(())
