@@ -5,7 +5,7 @@
 //! - whose message contains the expected substring (file, line, key, joint, parameter or offset)
 //!   and, for the text formats, the file name,
 //! - (`recording` cases: a trial that parses, whose model, motion or sensor files do not fit it,
-//!   read by `analysis::source::Recording::load`),
+//!   read by `analysis::sources::Recording::load`),
 //! - within [`MAX_CASE_TIME`] and [`MAX_CASE_PEAK_BYTES`] of heap above what was live before it
 //!   (a counting global allocator tracks the peak).
 //!
@@ -18,12 +18,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use copzmp::algorithms::differentiate::Scheme;
-use copzmp::analysis::source::{AnalysisError, Recording};
+use copzmp::analysis::sources::{AnalysisError, Recording};
 use copzmp::io::c3d::{C3d, PlateOptions};
 use copzmp::io::motion::Motion;
+use copzmp::io::segments::read_segment_model;
 use copzmp::io::table::Table;
 use copzmp::io::trial::Trial;
-use copzmp::model::segments::SegmentModel;
 use copzmp::model::{BaseJoint, Model, UrdfOptions};
 use serde::Deserialize;
 
@@ -171,9 +171,13 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("trial and its files"),
         },
-        "segments" => match SegmentModel::from_toml_file(path) {
+        "segments" => match read_segment_model(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("segment model"),
+        },
+        "stance" => match copzmp::io::stance::read_stance(path) {
+            Err(x) => Ok(Err(e(x))),
+            Ok(_) => ok("stance"),
         },
         other => Err(format!("unknown parser `{other}` in expected.toml")),
     }

@@ -7,5 +7,8 @@ pub mod mesh;
 pub mod mjcf;
 pub mod motion;
 pub mod robot;
+pub mod segments;
+pub mod stance;
 pub mod table;
 pub mod trial;
+pub mod zmp_csv;

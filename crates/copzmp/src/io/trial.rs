@@ -101,6 +101,14 @@ pub enum BodySpec {
         /// The motion CSV.
         motion: PathBuf,
     },
+    /// An MJCF (MuJoCo XML) robot model and a motion file (`[model] mjcf` + `[motion]`; the
+    /// motion may be MuJoCo's `qpos*`/`qvel*`/`qacc*` vectors). The base is the model's own.
+    Mjcf {
+        /// The MJCF file.
+        mjcf: PathBuf,
+        /// The motion CSV.
+        motion: PathBuf,
+    },
     /// A segment model and segment motion (`[model] segments` + `[motion]`).
     Segments {
         /// The segment TOML file.
@@ -269,6 +277,7 @@ struct RawTrialSection {
 struct RawModel {
     urdf: Option<String>,
     segments: Option<String>,
+    mjcf: Option<String>,
     floating_base: Option<bool>,
 }
 
@@ -495,7 +504,7 @@ impl Checker {
         }
         let has_model = matches!(
             body,
-            Some(BodySpec::Urdf { .. } | BodySpec::Segments { .. })
+            Some(BodySpec::Urdf { .. } | BodySpec::Mjcf { .. } | BodySpec::Segments { .. })
         );
         let mut contacts: Vec<ContactSpec> = Vec::with_capacity(raw.contact.len());
         for (i, c) in raw.contact.into_iter().enumerate() {
@@ -553,6 +562,23 @@ impl Checker {
                 };
                 let motion = self.path("motion.file", &motion.file)?;
                 match (m.urdf, m.segments) {
+                    (None, None) if m.mjcf.is_some() => {
+                        if m.floating_base.is_some() {
+                            return Err(self.invalid(
+                                "model.floating_base",
+                                "only for `urdf` models (an MJCF model's free joint makes its base floating)",
+                            ));
+                        }
+                        let mjcf = m.mjcf.unwrap_or_default();
+                        Ok(Some(BodySpec::Mjcf {
+                            mjcf: self.path("model.mjcf", &mjcf)?,
+                            motion,
+                        }))
+                    }
+                    _ if m.mjcf.is_some() => {
+                        Err(self
+                            .invalid("model", "give exactly one of `urdf`, `mjcf` or `segments`"))
+                    }
                     (Some(urdf), None) => Ok(Some(BodySpec::Urdf {
                         urdf: self.path("model.urdf", &urdf)?,
                         floating_base: m.floating_base.unwrap_or(true),
@@ -569,7 +595,10 @@ impl Checker {
                             motion,
                         }))
                     }
-                    _ => Err(self.invalid("model", "give exactly one of `urdf` or `segments`")),
+                    _ => {
+                        Err(self
+                            .invalid("model", "give exactly one of `urdf`, `mjcf` or `segments`"))
+                    }
                 }
             }
             (None, None) => {
