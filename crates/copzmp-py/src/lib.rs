@@ -1128,6 +1128,17 @@ impl ModelPy {
         Ok(Self { model })
     }
 
+    /// Loads an MJCF (MuJoCo XML) file (`docs/formats.md`, "MJCF models"): the base is the
+    /// model's own (floating with a free joint); motions may be MuJoCo's `qpos*`, `qvel*`,
+    /// `qacc*` columns.
+    #[staticmethod]
+    fn from_mjcf(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Self> {
+        let model = py
+            .detach(|| Model::from_mjcf_file(&path))
+            .map_err(|e| file_error(py, &e))?;
+        Ok(Self { model })
+    }
+
     /// Model name.
     #[getter]
     fn name(&self) -> String {

@@ -77,3 +77,23 @@ def test_errors_are_python_exceptions_with_the_rust_message(tmp_path):
         model.zmp(motion_columns(), differentiate="savgol:10:3")
     with pytest.raises(ValueError, match="motion"):
         model.zmp([1, 2, 3])
+
+
+MJCF_DATA = EXAMPLES.parent / "crates" / "copzmp" / "tests" / "data" / "mjcf"
+
+
+def test_mjcf_model_zmp_is_mujocos_cop():
+    """Model.from_mjcf and a motion in MuJoCo's qpos/qvel/qacc columns: the ZMP on the tilted
+    floor is the CoP of MuJoCo's contact forces (tools/mujoco_mjcf_reference.py)."""
+    import json
+
+    m = copzmp.Model.from_mjcf(MJCF_DATA / "features" / "features.xml")
+    assert m.floating_base and "l_knee" in m.joint_names
+    ref = json.loads((MJCF_DATA / "features.json").read_text())["tilted"]
+    header, rows = read_csv(MJCF_DATA / "features_tilted.csv")
+    values = np.array([[float(v) for v in r] for r in rows])
+    r = m.zmp({h: values[:, j] for j, h in enumerate(header)}, plane=ref["plane"])
+    cop = np.array([s["cop"] for s in ref["samples"]])
+    assert np.abs(r["zmp"] - cop).max() < 1e-9
+    with pytest.raises(copzmp.CopzmpFileError, match="no_such.xml"):
+        copzmp.Model.from_mjcf("no_such.xml")

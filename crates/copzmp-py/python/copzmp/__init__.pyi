@@ -134,6 +134,9 @@ class Model:
     joint_names: Sequence[str]
     @classmethod
     def from_urdf(cls, path: PathLike, floating_base: bool = ...) -> "Model": ...
+    @classmethod
+    def from_mjcf(cls, path: PathLike) -> "Model":
+        """An MJCF (MuJoCo XML) model; motions may be MuJoCo's qpos*/qvel*/qacc* columns."""
     def zmp(self, motion: Any, plane: ArrayLike = ..., min_normal_force: float = ...,
             gravity: Sequence[float] = ..., differentiate: str = ...) -> Result:
         """Eqs. (8)–(9) and (20) over a motion (DataFrame or dict of motion-file columns)."""
