@@ -88,7 +88,10 @@ fn bench(c: &mut Criterion) {
                 state.velocities_mut().copy_from_slice(s.velocities());
                 state.accelerations_mut().copy_from_slice(s.accelerations());
                 let kin = forward_kinematics(model, &mut data, black_box(&state)).unwrap();
-                black_box(centroidal::gravito_inertial_wrench(&kin, STANDARD_GRAVITY))
+                black_box(centroidal::whole_body_gravito_inertial_wrench(
+                    &kin,
+                    STANDARD_GRAVITY,
+                ))
             })
         });
     }

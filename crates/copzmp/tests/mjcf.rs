@@ -55,8 +55,8 @@ fn biped_mjcf_and_urdf_are_the_same_model() {
             assert!(pu.rotation.angle_to(&pm.rotation) < 1e-12, "{name}");
         }
         let (gu, gm) = (
-            centroidal::gravito_inertial_wrench(&ku, STANDARD_GRAVITY),
-            centroidal::gravito_inertial_wrench(&km, STANDARD_GRAVITY),
+            centroidal::whole_body_gravito_inertial_wrench(&ku, STANDARD_GRAVITY),
+            centroidal::whole_body_gravito_inertial_wrench(&km, STANDARD_GRAVITY),
         );
         assert!(
             (gu.force - gm.force).norm() < 1e-9
@@ -132,8 +132,8 @@ proptest! {
             prop_assert!((ph.translation.vector - pb.translation.vector).norm() < 1e-12);
             prop_assert!(ph.rotation.angle_to(&pb.rotation) < 1e-12);
         }
-        let gh = centroidal::gravito_inertial_wrench(&kh, STANDARD_GRAVITY);
-        let gb = centroidal::gravito_inertial_wrench(&kb, STANDARD_GRAVITY);
+        let gh = centroidal::whole_body_gravito_inertial_wrench(&kh, STANDARD_GRAVITY);
+        let gb = centroidal::whole_body_gravito_inertial_wrench(&kb, STANDARD_GRAVITY);
         // Finite differences of du1, du2: 1e-6 relative.
         prop_assert!((gh.force - gb.force).norm() < 1e-6 * gh.force.norm().max(1.0), "{} vs {}", gh.force, gb.force);
         prop_assert!((gh.moment_at(&gb.point) - gb.moment).norm() < 1e-6 * gh.moment.norm().max(1.0));

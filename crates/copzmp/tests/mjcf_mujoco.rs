@@ -105,7 +105,7 @@ fn check_model(name: &str, xml: &Path, tolerance: f64) {
         for (i, s) in samples.iter().enumerate() {
             assert!(motion.fill_state(i, &mut state));
             let kin = forward_kinematics(&model, &mut data, &state).unwrap();
-            let gi = centroidal::gravito_inertial_wrench(&kin, gravity);
+            let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, gravity);
             let (f_ref, m_ref) = (v3(&s["gi_force"]), v3(&s["gi_moment_origin"]));
             let scale = f_ref.norm().max(1.0);
             assert!(
