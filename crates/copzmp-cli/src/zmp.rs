@@ -9,14 +9,16 @@ use copzmp::algorithms::zmp_series::{zmp_series, zmp_series_of_segments, ZmpOpti
 use copzmp::balance::DEFAULT_MIN_NORMAL_FORCE;
 use copzmp::io::mcap::{read_motion, GapLimit, MotionTopics, TimeSource};
 use copzmp::io::motion::Motion;
+use copzmp::io::robot::load_robot;
 use copzmp::io::segments::{read_segment_model, read_segment_motion};
 use copzmp::io::zmp_csv::write_zmp_csv;
-use copzmp::model::{BaseJoint, Model, UrdfOptions};
+use copzmp::model::{BaseJoint, UrdfOptions};
 use copzmp::spatial::{Plane, Point3, Vec3};
 
 const EXAMPLES: &str = "\
 Examples:
   copzmp zmp --model robot.urdf --motion motion.csv -o zmp.csv
+  copzmp zmp --model humanoid.xml --motion qpos.csv -o zmp.csv   (MJCF; MuJoCo's qpos/qvel/qacc)
   copzmp zmp --model arm.urdf --fixed-base --motion arm.csv --plane 0,0,0.1,0,0,1 -o zmp.csv
   copzmp zmp --segments segments.toml --motion capture.csv --differentiate savgol:21:3 -o zmp.csv
   copzmp zmp --model robot.urdf --motion run.mcap --joint-states /joint_states --base-pose /odom -o zmp.csv
@@ -29,8 +31,9 @@ zmp.x..z, status (`ok`, or why the ZMP is undefined, e.g. `no_contact`: its cell
 #[command(after_help = EXAMPLES)]
 #[command(group = clap::ArgGroup::new("body").required(true).args(["model", "segments"]))]
 pub struct Args {
-    /// URDF of the robot (with `--motion` a motion file: base pose and joint columns).
-    #[arg(long, value_name = "URDF")]
+    /// URDF or MJCF (MuJoCo XML, told by its `<mujoco>` root) of the robot (with `--motion` a
+    /// motion file: base pose and joint columns, or MuJoCo's `qpos*`, `qvel*`, `qacc*`).
+    #[arg(long, value_name = "URDF|MJCF")]
     model: Option<PathBuf>,
     /// Segment file (TOML; with `--motion` a segment motion file).
     #[arg(long, value_name = "TOML")]
@@ -159,10 +162,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         };
         let urdf_options = UrdfOptions::with_base(base).strict_inertia(args.strict_inertia);
         // The error names the file (and line): the context does not repeat it.
-        let model = Model::from_urdf_file_with(urdf, &urdf_options).context("reading the model")?;
-        for warning in model.warnings() {
+        let robot = load_robot(urdf, &urdf_options).context("reading the model")?;
+        for warning in robot.model.warnings() {
             eprintln!("warning: {warning}");
         }
+        for note in &robot.notes {
+            eprintln!("{}: note: {note}", urdf.display());
+        }
+        let model = robot.model;
         let motion = if is_mcap(&args.motion) {
             read_bag_motion(&model, &args, scheme)?
         } else {
@@ -175,7 +182,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             .context("reading the segment motion file")?;
         zmp_series_of_segments(&model, &motion, &options).context("computing the ZMP")?
     } else {
-        bail!("give --model URDF or --segments TOML");
+        bail!("give --model URDF|MJCF or --segments TOML");
     };
     copzmp::io::atomic::write_atomically(&args.output, |w| write_zmp_csv(w, &series))
         .with_context(|| format!("writing {}", args.output.display()))?;

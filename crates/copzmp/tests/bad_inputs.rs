@@ -160,6 +160,10 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
                 Ok(_) => ok("model (strict inertia)"),
             }
         }
+        "mjcf" => match copzmp::io::mjcf::load_file(path) {
+            Err(x) => Ok(Err(e(x))),
+            Ok(_) => ok("MJCF model"),
+        },
         "table" => match Table::read_csv(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("table"),

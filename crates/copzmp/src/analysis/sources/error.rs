@@ -37,6 +37,9 @@ pub enum AnalysisError {
     /// The robot model could not be loaded.
     #[error(transparent)]
     Model(#[from] ModelError),
+    /// The MJCF model could not be loaded.
+    #[error(transparent)]
+    Mjcf(#[from] crate::io::mjcf::MjcfError),
     /// The motion file is invalid for the model.
     #[error(transparent)]
     Motion(#[from] MotionError),

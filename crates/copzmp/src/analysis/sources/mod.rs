@@ -395,7 +395,9 @@ pub fn body_source(
         Some(BodySpec::CenterOfMass { file, mass }) => {
             Some(Box::new(CenterOfMass::load(file, *mass, cx)?))
         }
-        Some(BodySpec::Urdf { motion, .. }) => Some(Box::new(UrdfBody::load(motion, cx)?)),
+        Some(BodySpec::Urdf { motion, .. } | BodySpec::Mjcf { motion, .. }) => {
+            Some(Box::new(UrdfBody::load(motion, cx)?))
+        }
         Some(BodySpec::Segments { segments, motion }) => {
             Some(Box::new(SegmentBody::load(segments, motion, cx)?))
         }

@@ -86,6 +86,10 @@ impl Recording {
                     urdf.display().to_string(),
                 ))
             }
+            Some(BodySpec::Mjcf { mjcf, .. }) => Some((
+                crate::io::mjcf::load_file(mjcf)?.model,
+                mjcf.display().to_string(),
+            )),
             _ => None,
         };
         let model_warnings: Vec<InputWarning> =
