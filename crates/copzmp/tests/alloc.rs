@@ -270,3 +270,15 @@ fn per_sample_functions_do_not_allocate() {
         "allocating per-sample functions: {allocating:?}"
     );
 }
+
+#[test]
+fn zero_lag_lowpass_does_not_allocate_after_setup() {
+    use copzmp::algorithms::lowpass::ZeroLagLowPass;
+    let filter = ZeroLagLowPass::new(4, 10.0, 1000.0).unwrap();
+    let mut x: Vec<f64> = (0..500).map(|k| (k as f64 * 0.01).sin()).collect();
+    let mut y = vec![0.0; x.len()];
+    assert_eq!(allocations_in(|| filter.filter_in_place(&mut x)), 0);
+    assert_eq!(allocations_in(|| filter.filter(&x, &mut y)), 0);
+    // Error paths too.
+    assert_eq!(allocations_in(|| filter.filter_in_place(&mut x[..5])), 0);
+}

@@ -19,5 +19,6 @@ pub mod centroidal;
 pub mod com;
 pub mod differentiate;
 pub mod kinematics;
+pub mod lowpass;
 pub mod rnea;
 pub mod zmp_series;
