@@ -13,11 +13,15 @@
 //!   receive (minus the gravito-inertial wrench, Section III-B) and the joint torques.
 //! - [`differentiate`]: velocities and accelerations of sampled signals (central differences,
 //!   Savitzky–Golay), angular velocity of quaternion series.
+//! - [`lowpass`]: zero-lag Butterworth low-pass (forward–backward, Winter's cut-off correction).
+//! - [`gait_events`]: foot strike and foot off from a contact's normal force (hysteresis,
+//!   minimum durations, unzeroed offsets).
 //! - [`zmp_series`]: the model ZMP over a whole motion, and its CSV output.
 
 pub mod centroidal;
 pub mod com;
 pub mod differentiate;
+pub mod gait_events;
 pub mod kinematics;
 pub mod lowpass;
 pub mod rnea;
