@@ -184,6 +184,23 @@ def c3d_cases():
     case("c3d/nan_rates.c3d", "c3d", "BadParameter", "ANALOG:RATE", c3d(nan_rates, rate=math.nan))
 
 
+def c3d_event_cases():
+    """Lab events (io/c3d/events.rs): the EVENT group and the header event section."""
+    ev = entries() + [
+        (-4, "EVENT", None, [], []),
+        (4, "USED", 2, [], [2]),
+        (4, "LABELS", -1, [11, 2], b"Foot Strike" + b"Foot Off   "),
+        (4, "TIMES", 4, [2, 1], [0.0, 0.35]),
+    ]
+    case("c3d/event_times_too_short.c3d", "c3d_events", "BadParameter", "EVENT:TIMES", c3d(ev))
+    ev_nan = ev[:-1] + [(4, "TIMES", 4, [2, 2], [0.0, 0.35, math.nan, 0.5])]
+    case("c3d/event_time_nan.c3d", "c3d_events", "BadParameter", "event 2", c3d(ev_nan))
+    b = bytearray(c3d())
+    b[298:300] = i16(12345)
+    b[300:302] = i16(30)
+    case("c3d/header_event_count.c3d", "c3d_events", "AbsurdCount", "word 151", bytes(b))
+
+
 # ---------------------------------------------------------------- URDF
 INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>'
 
@@ -391,6 +408,7 @@ def main():
         shutil.rmtree(ROOT)
     os.makedirs(ROOT)
     c3d_cases()
+    c3d_event_cases()
     urdf_cases()
     csv_cases()
     trial_cases()

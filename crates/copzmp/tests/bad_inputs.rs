@@ -131,6 +131,13 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
                 Ok(_) => ok("C3D and its force-plate series"),
             },
         },
+        "c3d_events" => {
+            let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            match C3d::from_bytes(&bytes).and_then(|c| c.lab_events(&bytes)) {
+                Err(x) => Ok(Err(e(x))),
+                Ok(_) => ok("C3D and its lab events"),
+            }
+        }
         "urdf" => match Model::from_urdf_file(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("model"),
@@ -283,7 +290,7 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                     .unwrap_or("");
                 // A C3D error names the byte offset or parameter; a recording error names the data file
                 // it is about (the `contains` substring), which is not the trial file.
-                if !["c3d", "recording"].contains(&case.parser.as_str())
+                if !["c3d", "c3d_events", "recording"].contains(&case.parser.as_str())
                     && !message.contains(file_name)
                 {
                     failures.push(format!(

@@ -155,12 +155,14 @@ fn stances_at_the_ends_are_open() {
 fn missing_samples_are_skipped() {
     let (t, mut f) = series(1000.0, 3.6, &WALK, 10.0);
     // NaN in the middle of a ramp: the crossing is interpolated over the gap.
-    let (on, _) = WALK[0].crossings(10.0);
-    // Samples 311 and 312 (the ramp starts at sample 310): the neighbours 310 and 313 lie on it.
+    let o = EventOptions::default();
+    let (on, _) = WALK[0].crossings(o.off_threshold);
+    // The two samples after the crossing go missing; their neighbours lie on the ramp (from
+    // sample 310), so the interpolated crossing over the gap is still exact.
     let k = (on * 1000.0) as usize + 1;
     f[k] = f64::NAN;
     f[k + 1] = f64::NAN;
-    let d = detect_gait_events(&t, &f, &EventOptions::default()).unwrap();
+    let d = detect_gait_events(&t, &f, &o).unwrap();
     assert_eq!(d.events.len(), 6);
     assert!((d.events[0].time - on).abs() < 1e-9);
 }

@@ -21,8 +21,9 @@
 //!
 //! A stance already under way at the first sample has no foot strike, one still under way at the
 //! last sample no foot off. A non-finite sample carries no information: it is skipped (the state
-//! holds across it. The default thresholds (20 N on, 10 N off) are the 10–20 N contact
-//! thresholds common in gait labs; raise them above a few times [`EventDetection::noise`].
+//! holds across it. By default events are timed at 20 N above the baseline (the contact
+//! threshold common in gait labs) and confirmed at 30 N; keep both above a few times
+//! [`EventDetection::noise`].
 //!
 //! ```
 //! use copzmp::algorithms::gait_events::{detect_gait_events, EventOptions, GaitEventKind};
@@ -87,10 +88,10 @@ pub enum Baseline {
 /// Thresholds and durations of the detector (see the [module documentation](self)).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EventOptions {
-    /// Force above the baseline that confirms a contact, N (default 20).
+    /// Force above the baseline that confirms a contact, N (default 30).
     pub on_threshold: f64,
     /// Force above the baseline below which the contact ends, and the level at which both events
-    /// are timed, N (default 10).
+    /// are timed, N (default 20).
     pub off_threshold: f64,
     /// Shortest stance kept, s (default 0.1).
     pub min_stance: f64,
@@ -103,8 +104,8 @@ pub struct EventOptions {
 impl Default for EventOptions {
     fn default() -> Self {
         Self {
-            on_threshold: 20.0,
-            off_threshold: 10.0,
+            on_threshold: 30.0,
+            off_threshold: 20.0,
             min_stance: 0.1,
             min_swing: 0.05,
             baseline: Baseline::Auto,

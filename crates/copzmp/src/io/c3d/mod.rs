@@ -21,11 +21,15 @@
 
 mod bytes;
 mod error;
+mod events;
+mod lowpass;
 mod parameters;
 mod plates;
 
 pub use bytes::{dec_f32, Processor};
 pub use error::C3dError;
+pub use events::{write_events_csv, C3dEvent, EventSource, PlateEvents, LAB_MATCH_WINDOW};
+pub use lowpass::AnalogFilterError;
 pub use parameters::{Group, Parameter, ParameterValue, Parameters};
 pub use plates::{write_plate_csv, C3dPlate, ForcePlateSeries, PlateOptions};
 
