@@ -353,7 +353,7 @@ mod tests {
         let t = [0.0, 0.1];
         let f = [0.0, 0.0];
         let mut o = EventOptions {
-            off_threshold: 30.0,
+            off_threshold: 40.0,
             ..EventOptions::default()
         };
         assert!(matches!(
