@@ -201,6 +201,41 @@ def c3d_event_cases():
     case("c3d/header_event_count.c3d", "c3d_events", "AbsurdCount", "word 151", bytes(b))
 
 
+# ---------------------------------------------------------------- OpenSim .mot / .sto
+def opensim_cases():
+    """The Storage reader (io/opensim.rs): header, labels, rows."""
+    labels = "time\t" + "\t".join(
+        f"ground_force_{c}" for c in ["vx", "vy", "vz", "px", "py", "pz"]) + \
+        "\tground_torque_x\tground_torque_y\tground_torque_z\n"
+    row = lambda t: f"{t}\t0\t700\t0\t0.1\t0\t0.2\t0\t1\t0\n"
+    good = lambda head: f"walk\nversion=1\n{head}inDegrees=no\nendheader\n" + labels + row(0) + row(0.01)
+    case("opensim/no_endheader.mot", "opensim", "NoEndHeader", "endheader",
+         "walk\nversion=1\n" + labels + row(0))
+    case("opensim/nrows_mismatch.mot", "opensim", "BadHeader", "nRows",
+         good("nRows=5\nnColumns=10\n"))
+    case("opensim/ncolumns_mismatch.mot", "opensim", "BadHeader", "nColumns",
+         good("nRows=2\nnColumns=12\n"))
+    case("opensim/bad_nrows.mot", "opensim", "BadHeader", "not a row count",
+         good("nRows=many\n"))
+    case("opensim/bad_in_degrees.mot", "opensim", "BadHeader", "inDegrees",
+         "walk\ninDegrees=maybe\nendheader\n" + labels + row(0))
+    case("opensim/no_labels.mot", "opensim", "BadLabels", "missing", "walk\nendheader\n\n")
+    case("opensim/first_label_not_time.mot", "opensim", "BadLabels", "expected `time`",
+         "walk\nendheader\nframe\tx\n0\t1\n")
+    case("opensim/duplicate_label.mot", "opensim", "BadLabels", "appears twice",
+         "walk\nendheader\ntime\tx\tx\n0\t1\t2\n")
+    case("opensim/short_row.mot", "opensim", "RowLength", "short_row.mot:4",
+         "walk\nendheader\n" + labels + "0\t1\t2\n")
+    case("opensim/text_cell.mot", "opensim", "BadNumber", "ground_force_vy",
+         "walk\nendheader\n" + labels + "0\t0\tlots\t0\t0.1\t0\t0.2\t0\t1\t0\n")
+    case("opensim/time_backwards.mot", "opensim", "Time", "time_backwards.mot:5",
+         "walk\nendheader\n" + labels + row(0.5) + row(0.2))
+    case("opensim/nan_time.mot", "opensim", "Time", "nan_time.mot:4",
+         "walk\nendheader\n" + labels + row("nan"))
+    case("opensim/missing_torque_column.mot", "opensim", "MissingColumn", "no column `ground_force_vy`",
+         "walk\nendheader\ntime\tground_force_vx\n0\t1\n")
+
+
 # ---------------------------------------------------------------- URDF
 INERTIAL = '<inertial><mass value="1"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial>'
 
@@ -409,6 +444,7 @@ def main():
     os.makedirs(ROOT)
     c3d_cases()
     c3d_event_cases()
+    opensim_cases()
     urdf_cases()
     csv_cases()
     trial_cases()

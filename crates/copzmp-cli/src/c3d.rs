@@ -5,24 +5,61 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use anyhow::Context;
-use copzmp::io::c3d::{write_plate_csv, C3d, PlateOptions};
+use copzmp::algorithms::gait_events::{EventOptions, GaitEvent};
+use copzmp::io::c3d::{write_events_csv, write_plate_csv, C3d, PlateOptions, LAB_MATCH_WINDOW};
+use copzmp::io::opensim::{write_trc, ExternalLoads, OpenSimAxes};
 
 /// Arguments of `copzmp c3d`.
 #[derive(clap::Args, Debug)]
 #[command(after_help = "Examples:
   copzmp c3d walk.c3d -o walk_plates.csv     per-plate wrench, CoP, free moment and combined CoP
-  copzmp c3d --info walk.c3d                 plates, types, rates, units and channels
+  copzmp c3d --info walk.c3d                 plates, types, rates, units, channels, lab events
+  copzmp c3d walk.c3d --events events.csv    foot strikes and foot offs per plate, beside the lab's
+  copzmp c3d walk.c3d --lowpass 20 --mot walk_grf.mot --opensim-axes --trc walk.trc
+                                             zero-lag 20 Hz plates, OpenSim ground reactions, markers
 
-Output columns (SI, lab frame) are described in docs/formats.md, \"C3D force plates\".")]
+Output columns (SI, lab frame) are described in docs/formats.md, \"C3D force plates\", \"Gait
+events\" and \"OpenSim files\".")]
 pub struct Args {
     /// The C3D file.
     file: PathBuf,
     /// Print what the file holds (plates, types, rates, units, channels) instead of the series.
     #[arg(long)]
     info: bool,
-    /// Output CSV (default: standard output).
+    /// Output CSV (default: standard output, unless --events, --mot or --trc is given).
     #[arg(short, long)]
     output: Option<PathBuf>,
+    /// Write the gait events (foot strike, foot off) of every plate to this CSV.
+    #[arg(long, value_name = "CSV")]
+    events: Option<PathBuf>,
+    /// Force above the unloaded level that confirms a contact, N.
+    #[arg(long, value_name = "N", default_value_t = EventOptions::default().on_threshold)]
+    event_on: f64,
+    /// Force above the unloaded level that ends a contact and times both events, N.
+    #[arg(long, value_name = "N", default_value_t = EventOptions::default().off_threshold)]
+    event_off: f64,
+    /// Shortest stance kept, s (shorter loads are spikes).
+    #[arg(long, value_name = "S", default_value_t = EventOptions::default().min_stance)]
+    min_stance: f64,
+    /// Shortest unloaded gap between two stances, s (shorter ones are force dips).
+    #[arg(long, value_name = "S", default_value_t = EventOptions::default().min_swing)]
+    min_swing: f64,
+    /// Zero-lag Butterworth low-pass of the plate channels, cut-off in Hz (double pass, Winter's
+    /// correction), before anything is computed.
+    #[arg(long, value_name = "HZ")]
+    lowpass: Option<f64>,
+    /// Order of each pass of --lowpass.
+    #[arg(long, value_name = "N", default_value_t = copzmp::algorithms::lowpass::DEFAULT_ORDER, requires = "lowpass")]
+    lowpass_order: usize,
+    /// Write the plates' ground reactions as an OpenSim external-loads .mot file.
+    #[arg(long, value_name = "MOT")]
+    mot: Option<PathBuf>,
+    /// Rotate --mot and --trc to OpenSim's y-up axes: (x, y, z) -> (x, z, -y).
+    #[arg(long)]
+    opensim_axes: bool,
+    /// Write the 3-D points (markers) as an OpenSim .trc file, in metres.
+    #[arg(long, value_name = "TRC")]
+    trc: Option<PathBuf>,
     /// Normal force below which a plate counts as unloaded, N.
     #[arg(long, default_value_t = copzmp::contact::force_plate::DEFAULT_PLATE_THRESHOLD)]
     threshold: f64,
@@ -34,9 +71,22 @@ pub struct Args {
 /// Runs `copzmp c3d`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let name = args.file.display().to_string();
-    let file = C3d::read(&args.file).context("reading the C3D file")?;
+    let bytes = std::fs::read(&args.file)
+        .with_context(|| format!("reading the C3D file: cannot read {name}"))?;
+    let mut file = C3d::from_bytes(&bytes).context("reading the C3D file")?;
+    let event_options = EventOptions {
+        on_threshold: args.event_on,
+        off_threshold: args.event_off,
+        min_stance: args.min_stance,
+        min_swing: args.min_swing,
+        ..EventOptions::default()
+    };
+    if let Some(hz) = args.lowpass {
+        file.lowpass_plate_channels(args.lowpass_order, hz)
+            .with_context(|| format!("--lowpass {hz} on {name}"))?;
+    }
     if args.info {
-        return print_info(&name, &file);
+        return print_info(&name, &file, &bytes, &event_options);
     }
     anyhow::ensure!(
         args.threshold.is_finite() && args.threshold >= 0.0,
@@ -55,7 +105,46 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         !series.plates.is_empty(),
         "{name} has no force plate (FORCE_PLATFORM:USED is 0 or absent)"
     );
+    if let Some(out) = &args.events {
+        let plates = series
+            .gait_events(&event_options)
+            .context("--event-on/--event-off/--min-stance/--min-swing")?;
+        let lab = file.lab_events(&bytes).unwrap_or_else(|e| {
+            eprintln!("warning: {name}: lab events not read: {e}");
+            Vec::new()
+        });
+        copzmp::io::atomic::write_atomically(out, |w| write_events_csv(&plates, &lab, w))
+            .with_context(|| format!("writing {}", out.display()))?;
+        let count: usize = plates.iter().map(|p| p.detection.events.len()).sum();
+        eprintln!("{}: {count} events on {} plates", out.display(), plates.len());
+    }
+    let axes = if args.opensim_axes {
+        OpenSimAxes::YUp
+    } else {
+        OpenSimAxes::Lab
+    };
+    if let Some(out) = &args.mot {
+        let loads = ExternalLoads::from_plates(&series, axes);
+        let stem = out
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "ground_reactions".into());
+        copzmp::io::atomic::write_atomically(out, |w| loads.write_mot(&stem, w))
+            .with_context(|| format!("writing {}", out.display()))?;
+    }
+    if let Some(out) = &args.trc {
+        let fname = out
+            .file_name()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        copzmp::io::atomic::write_atomically(out, |w| {
+            write_trc(&file, &fname, axes, w).map_err(std::io::Error::other)
+        })
+        .with_context(|| format!("writing {}", out.display()))?;
+    }
+    let to_stdout = args.events.is_none() && args.mot.is_none() && args.trc.is_none();
     match &args.output {
+        None if !to_stdout => {}
         Some(out) => {
             // Atomic: a failure mid-write leaves no truncated file under the final name.
             copzmp::io::atomic::write_atomically(out, |w| write_plate_csv(&series, w))
@@ -72,7 +161,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn print_info(name: &str, f: &C3d) -> anyhow::Result<()> {
+fn print_info(name: &str, f: &C3d, bytes: &[u8], options: &EventOptions) -> anyhow::Result<()> {
     let mut o = std::io::stdout().lock();
     writeln!(o, "{name}")?;
     writeln!(
@@ -123,6 +212,58 @@ fn print_info(name: &str, f: &C3d) -> anyhow::Result<()> {
             }
         }
         Err(e) => writeln!(o, "  force plates: {e}")?,
+    }
+    print_lab_events(&mut o, f, bytes, options)
+}
+
+/// The lab's events, each beside the nearest detected event of the same kind.
+fn print_lab_events(
+    o: &mut impl Write,
+    f: &C3d,
+    bytes: &[u8],
+    options: &EventOptions,
+) -> anyhow::Result<()> {
+    let lab = match f.lab_events(bytes) {
+        Ok(lab) => lab,
+        Err(e) => {
+            writeln!(o, "  lab events: {e}")?;
+            return Ok(());
+        }
+    };
+    writeln!(o, "  {} lab events", lab.len())?;
+    if lab.is_empty() {
+        return Ok(());
+    }
+    let detected: Vec<(usize, GaitEvent)> = f
+        .force_plate_series(&PlateOptions::default())
+        .ok()
+        .and_then(|s| s.gait_events(options).ok())
+        .unwrap_or_default()
+        .into_iter()
+        .flat_map(|p| p.detection.events.into_iter().map(move |e| (p.plate, e)))
+        .collect();
+    let events: Vec<GaitEvent> = detected.iter().map(|(_, e)| *e).collect();
+    for e in &lab {
+        let what = if e.context.is_empty() {
+            e.label.clone()
+        } else {
+            format!("{} {}", e.context, e.label)
+        };
+        let near = e.kind().and_then(|k| {
+            copzmp::algorithms::gait_events::nearest_event(k, e.time, &events, LAB_MATCH_WINDOW)
+        });
+        match near {
+            Some((i, dt)) => writeln!(
+                o,
+                "    {:>9.4} s  {what:<20} detected fp{} {} at {:.4} s ({:+.1} ms)",
+                e.time,
+                detected[i].0,
+                events[i].kind.code(),
+                events[i].time,
+                1e3 * dt
+            )?,
+            None => writeln!(o, "    {:>9.4} s  {what:<20} (no detected event of this kind within {} ms)", e.time, 1e3 * LAB_MATCH_WINDOW)?,
+        }
     }
     Ok(())
 }

@@ -21,6 +21,7 @@ use copzmp::algorithms::differentiate::Scheme;
 use copzmp::analysis::source::{AnalysisError, Recording};
 use copzmp::io::c3d::{C3d, PlateOptions};
 use copzmp::io::motion::Motion;
+use copzmp::io::opensim::{OpenSimAxes, StorageTable};
 use copzmp::io::table::Table;
 use copzmp::io::trial::Trial;
 use copzmp::model::segments::SegmentModel;
@@ -138,6 +139,12 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
                 Ok(_) => ok("C3D and its lab events"),
             }
         }
+        "opensim" => match StorageTable::read(path)
+            .and_then(|t| t.ground_reaction("", OpenSimAxes::YUp).map(|_| ()))
+        {
+            Err(x) => Ok(Err(e(x))),
+            Ok(()) => ok("OpenSim table and its ground reaction"),
+        },
         "urdf" => match Model::from_urdf_file(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("model"),

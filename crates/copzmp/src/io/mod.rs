@@ -4,5 +4,6 @@
 pub mod atomic;
 pub mod c3d;
 pub mod motion;
+pub mod opensim;
 pub mod table;
 pub mod trial;
