@@ -116,7 +116,11 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         copzmp::io::atomic::write_atomically(out, |w| write_events_csv(&plates, &lab, w))
             .with_context(|| format!("writing {}", out.display()))?;
         let count: usize = plates.iter().map(|p| p.detection.events.len()).sum();
-        eprintln!("{}: {count} events on {} plates", out.display(), plates.len());
+        eprintln!(
+            "{}: {count} events on {} plates",
+            out.display(),
+            plates.len()
+        );
     }
     let axes = if args.opensim_axes {
         OpenSimAxes::YUp
@@ -262,7 +266,12 @@ fn print_lab_events(
                 events[i].time,
                 1e3 * dt
             )?,
-            None => writeln!(o, "    {:>9.4} s  {what:<20} (no detected event of this kind within {} ms)", e.time, 1e3 * LAB_MATCH_WINDOW)?,
+            None => writeln!(
+                o,
+                "    {:>9.4} s  {what:<20} (no detected event of this kind within {} ms)",
+                e.time,
+                1e3 * LAB_MATCH_WINDOW
+            )?,
         }
     }
     Ok(())

@@ -9,7 +9,9 @@ use copzmp::algorithms::zmp_series::{
     write_zmp_csv, zmp_series, zmp_series_of_segments, ZmpOptions, ZmpSample,
 };
 use copzmp::balance::DEFAULT_MIN_NORMAL_FORCE;
+use copzmp::io::lowpass::is_quaternion_column;
 use copzmp::io::motion::Motion;
+use copzmp::io::table::Table;
 use copzmp::model::segments::{SegmentModel, SegmentMotion};
 use copzmp::model::{BaseJoint, Model, UrdfOptions};
 use copzmp::spatial::{Plane, Point3, Vec3};
@@ -19,6 +21,7 @@ Examples:
   copzmp zmp --model robot.urdf --motion motion.csv -o zmp.csv
   copzmp zmp --model arm.urdf --fixed-base --motion arm.csv --plane 0,0,0.1,0,0,1 -o zmp.csv
   copzmp zmp --segments segments.toml --motion capture.csv --differentiate savgol:21:3 -o zmp.csv
+  copzmp zmp --segments segments.toml --motion capture.csv --lowpass 6 -o zmp.csv
 
 Output columns (docs/formats.md, \"ZMP output\"): time, mass, com.x..z, com_acc.x..z, dhg.x..z,
 zmp.x..z, status (`ok`, or why the ZMP is undefined, e.g. `no_contact`: its cells are then empty).";
@@ -50,6 +53,14 @@ pub struct Args {
     /// `savgol:WINDOW:ORDER` (Savitzky–Golay, for noisy capture data).
     #[arg(long, value_name = "SCHEME", default_value = "central")]
     differentiate: String,
+    /// Zero-lag Butterworth low-pass of the motion columns before differentiation, cut-off in
+    /// Hz (double pass, Winter's correction; quaternion columns are left as they are). The time
+    /// base must be uniform.
+    #[arg(long, value_name = "HZ")]
+    lowpass: Option<f64>,
+    /// Order of each pass of --lowpass.
+    #[arg(long, value_name = "N", default_value_t = copzmp::algorithms::lowpass::DEFAULT_ORDER, requires = "lowpass")]
+    lowpass_order: usize,
     /// Output CSV (written atomically).
     #[arg(short = 'o', long = "output", value_name = "CSV")]
     output: PathBuf,
@@ -69,6 +80,17 @@ fn parse_plane(text: &str) -> anyhow::Result<Plane> {
     };
     Plane::new(Point3::new(ox, oy, oz), Vec3::new(nx, ny, nz))
         .with_context(|| format!("--plane `{text}`"))
+}
+
+/// The motion file as a table, low-pass filtered when `--lowpass` is given.
+fn read_motion_table(args: &Args) -> anyhow::Result<Table> {
+    let mut table = Table::read_csv(&args.motion).context("reading the motion file")?;
+    if let Some(hz) = args.lowpass {
+        table
+            .lowpass_columns("time", args.lowpass_order, hz, is_quaternion_column)
+            .with_context(|| format!("--lowpass {hz}"))?;
+    }
+    Ok(table)
 }
 
 /// Runs `copzmp zmp`.
@@ -93,12 +115,14 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         };
         let model = Model::from_urdf_file_with(urdf, &UrdfOptions::with_base(base))
             .with_context(|| format!("reading the model {}", urdf.display()))?;
+        let table = read_motion_table(&args)?;
         let motion =
-            Motion::read_csv(&model, &args.motion, scheme).context("reading the motion file")?;
+            Motion::from_table(&model, &table, scheme).context("reading the motion file")?;
         zmp_series(&model, &motion, &options).context("computing the ZMP")?
     } else if let Some(toml) = &args.segments {
         let model = SegmentModel::from_toml_file(toml).context("reading the segment file")?;
-        let motion = SegmentMotion::read_csv(&model, &args.motion, scheme)
+        let table = read_motion_table(&args)?;
+        let motion = SegmentMotion::from_table(&model, &table, scheme)
             .context("reading the segment motion file")?;
         zmp_series_of_segments(&model, &motion, &options).context("computing the ZMP")?
     } else {

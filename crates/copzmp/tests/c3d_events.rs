@@ -53,8 +53,12 @@ fn lab_events_of_eb015pi_are_found_within_25_ms() {
     let events: Vec<GaitEvent> = found.iter().map(|(_, e)| *e).collect();
     for e in &lab {
         let kind = e.kind().expect("a gait event label");
-        let (i, dt) = nearest_event(kind, e.time, &events, LAB_TOLERANCE)
-            .unwrap_or_else(|| panic!("lab {} at {} s: no detected {kind:?} within 25 ms; detected {found:?}", e.label, e.time));
+        let (i, dt) = nearest_event(kind, e.time, &events, LAB_TOLERANCE).unwrap_or_else(|| {
+            panic!(
+                "lab {} at {} s: no detected {kind:?} within 25 ms; detected {found:?}",
+                e.label, e.time
+            )
+        });
         eprintln!(
             "{} at {:.3} s: plate {} {} at {:.4} s (dt {:+.1} ms)",
             e.label,
@@ -68,7 +72,10 @@ fn lab_events_of_eb015pi_are_found_within_25_ms() {
     // Two stances, one per plate: strike and off on each, nothing else.
     assert_eq!(found.len(), 4, "{found:?}");
     assert_eq!(
-        found.iter().filter(|(_, e)| e.kind == GaitEventKind::FootStrike).count(),
+        found
+            .iter()
+            .filter(|(_, e)| e.kind == GaitEventKind::FootStrike)
+            .count(),
         2
     );
 }
@@ -91,15 +98,26 @@ fn type_2_and_type_4_descriptions_give_the_same_events() {
 #[test]
 fn every_sample_gives_alternating_events_and_lowpass_keeps_them() {
     let Some(dir) = shared_data() else { return };
-    for name in ["sample01/Eb015pi.c3d", "sample10/TYPE-2.C3D", "sample10/TYPE-3.c3d", "sample10/TYPE-4a.c3d"] {
+    for name in [
+        "sample01/Eb015pi.c3d",
+        "sample10/TYPE-2.C3D",
+        "sample10/TYPE-3.c3d",
+        "sample10/TYPE-4a.c3d",
+    ] {
         let mut file = C3d::read(dir.join(name)).unwrap();
         let raw = detected(&file);
         // Per plate, strike and off alternate.
         let plates = file.force_plates().unwrap().len();
         for p in 1..=plates {
-            let kinds: Vec<GaitEventKind> =
-                raw.iter().filter(|(q, _)| *q == p).map(|(_, e)| e.kind).collect();
-            assert!(kinds.windows(2).all(|w| w[0] != w[1]), "{name} plate {p}: {kinds:?}");
+            let kinds: Vec<GaitEventKind> = raw
+                .iter()
+                .filter(|(q, _)| *q == p)
+                .map(|(_, e)| e.kind)
+                .collect();
+            assert!(
+                kinds.windows(2).all(|w| w[0] != w[1]),
+                "{name} plate {p}: {kinds:?}"
+            );
         }
         let rate = file.analog.rate;
         // 20 Hz (0.4 × Nyquist at 60 Hz) zero-lag: no lag; smoothing a steep loading ramp moves
@@ -109,7 +127,10 @@ fn every_sample_gives_alternating_events_and_lowpass_keeps_them() {
         let filtered = detected(&file);
         assert_eq!(raw.len(), filtered.len(), "{name}: {raw:?} vs {filtered:?}");
         for ((_, a), (_, b)) in raw.iter().zip(&filtered) {
-            assert!((a.time - b.time).abs() <= 0.3 / cutoff, "{name}: {a:?} vs {b:?}");
+            assert!(
+                (a.time - b.time).abs() <= 0.3 / cutoff,
+                "{name}: {a:?} vs {b:?}"
+            );
         }
         eprintln!("{name}: {} events on {plates} plates", raw.len());
     }

@@ -2,9 +2,7 @@
 //! instants are known: exact on clean ramps, within a few milliseconds under an unzeroed offset,
 //! noise, spikes and dips.
 
-use copzmp::algorithms::gait_events::{
-    detect_gait_events, Baseline, EventOptions, GaitEventKind,
-};
+use copzmp::algorithms::gait_events::{detect_gait_events, Baseline, EventOptions, GaitEventKind};
 use proptest::prelude::*;
 
 /// A stance: force rises linearly from the baseline at `t0` over `rise` s to `peak`, holds,
@@ -63,9 +61,24 @@ fn series(rate: f64, duration: f64, stances: &[Stance], offset: f64) -> (Vec<f64
 }
 
 const WALK: [Stance; 3] = [
-    Stance { t0: 0.31, t1: 0.93, rise: 0.04, peak: 750.0 },
-    Stance { t0: 1.42, t1: 2.05, rise: 0.03, peak: 800.0 },
-    Stance { t0: 2.6, t1: 3.2, rise: 0.05, peak: 650.0 },
+    Stance {
+        t0: 0.31,
+        t1: 0.93,
+        rise: 0.04,
+        peak: 750.0,
+    },
+    Stance {
+        t0: 1.42,
+        t1: 2.05,
+        rise: 0.03,
+        peak: 800.0,
+    },
+    Stance {
+        t0: 2.6,
+        t1: 3.2,
+        rise: 0.05,
+        peak: 650.0,
+    },
 ];
 
 #[test]
@@ -84,8 +97,16 @@ fn clean_ramps_give_the_exact_crossing_instants() {
         assert_eq!(strike.kind, GaitEventKind::FootStrike);
         assert_eq!(foot_off.kind, GaitEventKind::FootOff);
         // Linear interpolation on a linear ramp is exact up to rounding of the sample times.
-        assert!((strike.time - on).abs() < 1e-9, "strike {} vs {on}", strike.time);
-        assert!((foot_off.time - off).abs() < 1e-9, "off {} vs {off}", foot_off.time);
+        assert!(
+            (strike.time - on).abs() < 1e-9,
+            "strike {} vs {on}",
+            strike.time
+        );
+        assert!(
+            (foot_off.time - off).abs() < 1e-9,
+            "off {} vs {off}",
+            foot_off.time
+        );
         assert!(strike.normal_force > offset + o.off_threshold);
         assert!(foot_off.normal_force < offset + o.off_threshold);
     }
@@ -131,8 +152,18 @@ fn offset_noise_spikes_and_dips_do_not_fool_it() {
 fn stances_at_the_ends_are_open() {
     // Loaded at the start and at the end: one foot off, one foot strike, nothing invented.
     let s = [
-        Stance { t0: -1.0, t1: 0.5, rise: 0.05, peak: 600.0 },
-        Stance { t0: 1.0, t1: 3.0, rise: 0.05, peak: 600.0 },
+        Stance {
+            t0: -1.0,
+            t1: 0.5,
+            rise: 0.05,
+            peak: 600.0,
+        },
+        Stance {
+            t0: 1.0,
+            t1: 3.0,
+            rise: 0.05,
+            peak: 600.0,
+        },
     ];
     let (t, f) = series(500.0, 2.0, &s, 0.0);
     let d = detect_gait_events(

@@ -46,7 +46,11 @@ fn opensim_read(stem: &str) -> OpenSimRead {
                 let mut cells = rest.split(',');
                 let k: usize = cells.next().unwrap().parse().unwrap();
                 let v: Vec<f64> = cells.map(|c| c.parse().unwrap()).collect();
-                if key == "mot" { r.mot.push((k, v)) } else { r.trc.push((k, v)) }
+                if key == "mot" {
+                    r.mot.push((k, v))
+                } else {
+                    r.trc.push((k, v))
+                }
             }
             _ => {
                 r.keys.insert(key.to_string(), rest.to_string());
@@ -76,12 +80,19 @@ fn opensim_reads_what_the_library_computes() {
         let labels: Vec<String> = loads
             .prefixes
             .iter()
-            .flat_map(|p| GROUND_REACTION_COLUMNS.iter().map(move |c| format!("{p}{c}")))
+            .flat_map(|p| {
+                GROUND_REACTION_COLUMNS
+                    .iter()
+                    .map(move |c| format!("{p}{c}"))
+            })
             .collect();
         assert_eq!(read.keys["mot_labels"], labels.join(";"));
         assert!(!read.mot.is_empty());
         for (k, row) in &read.mot {
-            assert!((row[0] - loads.time[*k]).abs() <= EXACT, "{rel} row {k} time");
+            assert!(
+                (row[0] - loads.time[*k]).abs() <= EXACT,
+                "{rel} row {k} time"
+            );
             for b in 0..nb {
                 let r = loads.samples[k * nb + b];
                 let mine = [
@@ -90,7 +101,11 @@ fn opensim_reads_what_the_library_computes() {
                 ];
                 for (c, v) in mine.iter().enumerate() {
                     let theirs = row[1 + 9 * b + c];
-                    assert!((theirs - v).abs() <= EXACT, "{rel} row {k} {}: OpenSim {theirs}, copzmp {v}", labels[9 * b + c]);
+                    assert!(
+                        (theirs - v).abs() <= EXACT,
+                        "{rel} row {k} {}: OpenSim {theirs}, copzmp {v}",
+                        labels[9 * b + c]
+                    );
                 }
             }
         }
@@ -124,7 +139,9 @@ fn opensim_reads_what_the_library_computes() {
 fn mot_round_trips_exactly_in_both_axes() {
     let mut s = 12345u64;
     let mut rnd = || {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5
     };
     let n = 50;
@@ -151,7 +168,8 @@ fn mot_round_trips_exactly_in_both_axes() {
         };
         let mut out = Vec::new();
         loads.write_mot("walk_grf", &mut out).unwrap();
-        let table = StorageTable::parse("walk_grf.mot", std::str::from_utf8(&out).unwrap()).unwrap();
+        let table =
+            StorageTable::parse("walk_grf.mot", std::str::from_utf8(&out).unwrap()).unwrap();
         assert_eq!(table.time(), loads.time.as_slice());
         assert!(!table.in_degrees);
         for (b, prefix) in ["1_", "2_"].iter().enumerate() {
@@ -167,9 +185,16 @@ fn mot_round_trips_exactly_in_both_axes() {
 fn storage_reader_names_the_line_and_column() {
     let bad = "g\nnRows=2\nendheader\ntime\tx\n0\t1\n0.1\tfoo\n";
     let e = StorageTable::parse("g.mot", bad).unwrap_err().to_string();
-    assert!(e.contains("g.mot:6") && e.contains("column 2 (x)") && e.contains("foo"), "{e}");
-    let e = StorageTable::parse("g.mot", "g\nnRows=3\nendheader\ntime x\n0 1\n").unwrap_err().to_string();
+    assert!(
+        e.contains("g.mot:6") && e.contains("column 2 (x)") && e.contains("foo"),
+        "{e}"
+    );
+    let e = StorageTable::parse("g.mot", "g\nnRows=3\nendheader\ntime x\n0 1\n")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("g.mot:2") && e.contains("nRows"), "{e}");
-    let e = StorageTable::parse("g.mot", "time x\n0 1\n").unwrap_err().to_string();
+    let e = StorageTable::parse("g.mot", "time x\n0 1\n")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("endheader"), "{e}");
 }

@@ -232,9 +232,7 @@ pub fn detect_gait_events(
     // Noise of the unloaded samples.
     let mut unloaded: Vec<f64> = sorted.iter().copied().filter(|&v| v < level).collect();
     let center = median(&unloaded);
-    unloaded
-        .iter_mut()
-        .for_each(|v| *v = (*v - center).abs());
+    unloaded.iter_mut().for_each(|v| *v = (*v - center).abs());
     unloaded.sort_by(f64::total_cmp);
     let noise = 1.4826 * median(&unloaded);
 

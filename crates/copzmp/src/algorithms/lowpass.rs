@@ -190,8 +190,8 @@ impl ZeroLagLowPass {
             });
         }
         // Pre-warped cut-off, corrected for the double pass (Winter 2009, §3.4.4.3).
-        let w = (std::f64::consts::PI * cutoff_hz / sample_rate_hz).tan()
-            / winter_correction(order, 2);
+        let w =
+            (std::f64::consts::PI * cutoff_hz / sample_rate_hz).tan() / winter_correction(order, 2);
         let w2 = w * w;
         let mut sections = [Section::default(); MAX_SECTIONS];
         let pairs = order / 2;
@@ -253,8 +253,8 @@ impl ZeroLagLowPass {
     /// ```
     pub fn design_cutoff_hz(&self) -> f64 {
         let pi = std::f64::consts::PI;
-        let w = (pi * self.cutoff_hz / self.sample_rate_hz).tan()
-            / winter_correction(self.order, 2);
+        let w =
+            (pi * self.cutoff_hz / self.sample_rate_hz).tan() / winter_correction(self.order, 2);
         self.sample_rate_hz / pi * w.atan()
     }
 

@@ -3,6 +3,7 @@
 
 pub mod atomic;
 pub mod c3d;
+pub mod lowpass;
 pub mod motion;
 pub mod opensim;
 pub mod table;

@@ -527,7 +527,10 @@ impl StorageTable {
                 labels.len()
             )));
         }
-        if !labels.first().is_some_and(|l| l.eq_ignore_ascii_case("time")) {
+        if !labels
+            .first()
+            .is_some_and(|l| l.eq_ignore_ascii_case("time"))
+        {
             return Err(bad_labels(format!(
                 "the first label is `{}`, expected `time`",
                 labels.first().copied().unwrap_or("")
@@ -675,9 +678,7 @@ impl StorageTable {
 /// Cells of a line: tab-separated when it holds a tab, else whitespace-separated.
 fn split_cells(line: &str) -> Vec<&str> {
     if line.contains('\t') {
-        line.trim_end().split('\t')
-            .map(str::trim)
-            .collect()
+        line.trim_end().split('\t').map(str::trim).collect()
     } else {
         line.split_whitespace().collect()
     }

@@ -314,6 +314,11 @@ impl Table {
         self.columns.get(index).map(Vec::as_slice)
     }
 
+    /// Column by index, mutable (to filter it in place, [`crate::io::lowpass`]).
+    pub fn column_at_mut(&mut self, index: usize) -> Option<&mut [f64]> {
+        self.columns.get_mut(index).map(Vec::as_mut_slice)
+    }
+
     /// Cells that held no number, in file order.
     pub fn missing(&self) -> &[MissingCell] {
         &self.missing

@@ -353,7 +353,11 @@ fn lab_cells(e: &crate::algorithms::gait_events::GaitEvent, lab: &[C3dEvent]) ->
                 format!("{} {}", l.context, l.label)
             };
             let label = label.replace([',', '"', '\n'], " ");
-            format!("{label},{},{}", ryu::Buffer::new().format(l.time), ryu::Buffer::new().format(dt))
+            format!(
+                "{label},{},{}",
+                ryu::Buffer::new().format(l.time),
+                ryu::Buffer::new().format(dt)
+            )
         }
         None => ",,".to_string(),
     }

@@ -1,0 +1,250 @@
+//! End-to-end tests of the gait-lab options: `copzmp c3d --events/--lowpass/--mot/--trc/--info`
+//! on the c3d.org samples (../shared/data/c3d: skipped with a message when absent) and
+//! `copzmp zmp --lowpass` on the bundled example.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use copzmp::io::opensim::{OpenSimAxes, StorageTable};
+
+fn copzmp(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_copzmp"))
+        .args(args)
+        .output()
+        .expect("the copzmp binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("copzmp-cli-gait-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn shared_c3d(rel: &str) -> Option<String> {
+    let dir = std::env::var_os("COPZMP_SHARED_DATA")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data"));
+    let p = dir.join("c3d").join(rel);
+    if p.is_file() {
+        Some(p.display().to_string())
+    } else {
+        eprintln!(
+            "skipped: {} not found (set COPZMP_SHARED_DATA in a worktree)",
+            p.display()
+        );
+        None
+    }
+}
+
+fn ok(out: &Output) {
+    assert!(
+        out.status.success(),
+        "copzmp failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn events_csv_lists_detected_events_beside_the_lab_ones() {
+    let Some(file) = shared_c3d("sample01/Eb015pi.c3d") else {
+        return;
+    };
+    let dir = scratch("events");
+    let csv = dir.join("events.csv");
+    let out = copzmp(&["c3d", &file, "--events", csv.to_str().unwrap()]);
+    ok(&out);
+    assert!(
+        out.stdout.is_empty(),
+        "no plate CSV on stdout when --events is given"
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("time,plate,event,normal_force,lab_label,lab_time,dt")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 4, "{text}");
+    let with_lab: Vec<&Vec<&str>> = rows.iter().filter(|r| !r[4].is_empty()).collect();
+    assert_eq!(with_lab.len(), 3, "{text}");
+    for r in with_lab {
+        let dt: f64 = r[6].parse().unwrap();
+        assert!(dt.abs() <= 0.025, "{r:?}");
+        let t: f64 = r[0].parse().unwrap();
+        let lab: f64 = r[5].parse().unwrap();
+        assert!((t - lab - dt).abs() < 1e-9);
+    }
+    // Higher thresholds move strikes later and offs earlier.
+    let late = dir.join("late.csv");
+    ok(&copzmp(&[
+        "c3d",
+        &file,
+        "--events",
+        late.to_str().unwrap(),
+        "--event-on",
+        "100",
+        "--event-off",
+        "80",
+    ]));
+    let t0: f64 = rows[0][0].parse().unwrap();
+    let t1: f64 = std::fs::read_to_string(&late)
+        .unwrap()
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(t1 > t0, "{t1} vs {t0}");
+    // --info lists them too.
+    let info = copzmp(&["c3d", "--info", &file]);
+    ok(&info);
+    let info = String::from_utf8_lossy(&info.stdout);
+    assert!(
+        info.contains("3 lab events") && info.contains("RTO") && info.contains("foot_off"),
+        "{info}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn mot_and_trc_files_in_both_axes() {
+    let Some(file) = shared_c3d("sample10/TYPE-4a.c3d") else {
+        return;
+    };
+    let dir = scratch("mot");
+    let lab = dir.join("lab.mot");
+    let yup = dir.join("yup.mot");
+    let trc = dir.join("walk.trc");
+    ok(&copzmp(&["c3d", &file, "--mot", lab.to_str().unwrap()]));
+    ok(&copzmp(&[
+        "c3d",
+        &file,
+        "--mot",
+        yup.to_str().unwrap(),
+        "--opensim-axes",
+        "--trc",
+        trc.to_str().unwrap(),
+    ]));
+    let a = StorageTable::read(&lab).unwrap();
+    let b = StorageTable::read(&yup).unwrap();
+    assert_eq!(a.time(), b.time());
+    let ra = a.ground_reaction("2_", OpenSimAxes::Lab).unwrap();
+    let rb = b.ground_reaction("2_", OpenSimAxes::YUp).unwrap();
+    assert_eq!(ra, rb, "the y-up file rotated back equals the lab file");
+    assert!(ra.iter().any(|r| r.force.z > 500.0), "plate 2 is stood on");
+    // OpenSim's y is up: the vertical force is in the vy column.
+    let vz_lab = a.column("2_ground_force_vz").unwrap();
+    let vy_yup = b.column("2_ground_force_vy").unwrap();
+    assert_eq!(vz_lab, vy_yup);
+    let trc_text = std::fs::read_to_string(&trc).unwrap();
+    assert!(trc_text.starts_with("PathFileType\t4\t(X/Y/Z)\twalk.trc\n"));
+    assert_eq!(trc_text.lines().count(), 6 + 360);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn lowpass_smooths_the_plates_and_bad_cutoffs_are_clear_errors() {
+    let Some(file) = shared_c3d("sample10/TYPE-2.C3D") else {
+        return;
+    };
+    let raw = copzmp(&["c3d", &file]);
+    let filt = copzmp(&["c3d", &file, "--lowpass", "10"]);
+    ok(&raw);
+    ok(&filt);
+    let fz = |o: &Output| -> Vec<f64> {
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').nth(3).unwrap().parse().unwrap())
+            .collect()
+    };
+    let (r, f) = (fz(&raw), fz(&filt));
+    let roughness = |v: &[f64]| {
+        v.windows(3)
+            .map(|w| (w[0] - 2.0 * w[1] + w[2]).abs())
+            .sum::<f64>()
+    };
+    assert!(
+        roughness(&f) < 0.2 * roughness(&r),
+        "{} vs {}",
+        roughness(&f),
+        roughness(&r)
+    );
+    let bad = copzmp(&["c3d", &file, "--lowpass", "700"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        msg.contains("--lowpass 700") && msg.contains("Nyquist"),
+        "{msg}"
+    );
+}
+
+#[test]
+fn zmp_lowpass_filters_the_motion_and_needs_a_uniform_time_base() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let urdf = root.join("examples/biped/biped.urdf");
+    let motion = root.join("examples/flat/motion.csv");
+    let dir = scratch("zmp");
+    let plain = dir.join("plain.csv");
+    let filtered = dir.join("filtered.csv");
+    let args = |out: &Path| {
+        vec![
+            "zmp".to_string(),
+            "--model".into(),
+            urdf.display().to_string(),
+            "--motion".into(),
+            motion.display().to_string(),
+            "-o".into(),
+            out.display().to_string(),
+        ]
+    };
+    let run = |a: Vec<String>| copzmp(&a.iter().map(String::as_str).collect::<Vec<_>>());
+    ok(&run(args(&plain)));
+    let mut a = args(&filtered);
+    a.extend(["--lowpass".into(), "6".into()]);
+    ok(&run(a));
+    let col = |p: &Path| -> Vec<f64> {
+        let t = std::fs::read_to_string(p).unwrap();
+        let mut lines = t.lines();
+        let i = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .position(|c| c == "zmp.x")
+            .unwrap();
+        lines
+            .map(|l| l.split(',').nth(i).unwrap().parse().unwrap())
+            .collect()
+    };
+    let (p, f) = (col(&plain), col(&filtered));
+    let max = p
+        .iter()
+        .zip(&f)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    // The simulated motion is smooth: 6 Hz changes the ZMP by centimetres at most, but changes it.
+    assert!(max > 1e-5 && max < 0.05, "{max}");
+    // A non-uniform time base is refused, naming it.
+    let text = std::fs::read_to_string(&motion).unwrap();
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let cells: Vec<String> = lines[10].split(',').map(String::from).collect();
+    let t: f64 = cells[0].parse().unwrap();
+    lines[10] = std::iter::once(format!("{}", t + 0.002))
+        .chain(cells[1..].iter().cloned())
+        .collect::<Vec<_>>()
+        .join(",");
+    let odd = dir.join("odd.csv");
+    std::fs::write(&odd, lines.join("\n") + "\n").unwrap();
+    let mut a = args(&filtered);
+    a[4] = odd.display().to_string();
+    a.extend(["--lowpass".into(), "6".into()]);
+    let out = run(a);
+    assert_eq!(out.status.code(), Some(2));
+    let msg = String::from_utf8_lossy(&out.stderr);
+    assert!(msg.contains("uniform") && msg.contains("odd.csv"), "{msg}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
