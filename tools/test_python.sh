@@ -11,8 +11,9 @@ cd "$(dirname "$0")/.."
 ROOT=$PWD
 PYTHON=${PYTHON:-python3}
 VENV=$ROOT/target/pyvenv
-# Versions verified together (CPython 3.11, Linux x86_64) when this script was written.
-PINS=(maturin==1.16.0 numpy==2.4.6 pytest==9.2.0 pandas==3.1.2 pyarrow==26.0.1
+# Versions verified together (CPython 3.11, Linux x86_64) when this script was written. scipy: the
+# reference of copzmp.lowpass (tests/test_gait.py), 1.17.1 being the last release for CPython 3.11.
+PINS=(maturin==1.16.0 numpy==2.4.6 pytest==9.2.0 pandas==3.1.2 pyarrow==26.0.1 scipy==1.17.1
       dask==2026.11.0 distributed==2026.11.0)
 
 if [ ! -x "$VENV/bin/python" ]; then

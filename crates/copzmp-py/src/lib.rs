@@ -12,6 +12,8 @@
 
 use std::error::Error;
 
+mod gait;
+
 use copzmp::algorithms::differentiate::Scheme;
 use copzmp::algorithms::zmp_series::{zmp_series, ZmpOptions};
 use copzmp::analysis::summary::SummaryBuilder;
@@ -1505,6 +1507,7 @@ fn _copzmp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(zmp_support_margin_batch, m)?)?;
     m.add_function(wrap_pyfunction!(read_c3d_plates, m)?)?;
     m.add_function(wrap_pyfunction!(analyze_trial, m)?)?;
+    gait::register(m)?;
     m.add_class::<SupportPolygonPy>()?;
     m.add_class::<ContactSurfacePy>()?;
     m.add_class::<ModelPy>()?;

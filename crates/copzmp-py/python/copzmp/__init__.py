@@ -51,6 +51,9 @@ __all__ = [
     "zmp_support_margin",
     "Model",
     "read_c3d_plates",
+    "lowpass",
+    "detect_events",
+    "write_mot",
     "analyze",
     "write_parquet",
     "read_parquet",
@@ -370,6 +373,84 @@ def read_c3d_plates(
     """Force plates of a C3D file (lab frame, SI): per analog sample and plate the force, the
     moment about the surface centre, the CoP (eq. 13), and the combined CoP or pseudo-CoP-ZMP."""
     return _copzmp.read_c3d_plates(_os.fspath(path), float(threshold), bool(zero_baseline))
+
+
+def lowpass(x: ArrayLike, rate: float, cutoff: float, order: int = 2) -> _np.ndarray:
+    """Zero-lag Butterworth low-pass of ``x`` (``(N,)``, or ``(N, C)`` filtered column by column)
+    sampled at ``rate`` Hz: order ``order`` per pass, run forward then backward, the design cut-off
+    corrected as in Winter (2009, §3.4.4.3) so the pair has 1/√2 gain at ``cutoff`` Hz; odd
+    padding of ``3 (order + 1)`` samples at each end, as ``scipy.signal.filtfilt``'s defaults.
+    Raises ``ValueError`` for a cut-off at or above Nyquist, a too-short or non-finite signal."""
+    arr = _np.ascontiguousarray(_np.asarray(x, dtype=_np.float64))
+    return _copzmp.lowpass_batch(arr, float(rate), float(cutoff), int(order))
+
+
+def detect_events(
+    time: ArrayLike,
+    normal_force: ArrayLike,
+    on_threshold: float = 30.0,
+    off_threshold: float = 20.0,
+    min_stance: float = 0.1,
+    min_swing: float = 0.05,
+    baseline: Optional[float] = None,
+) -> Dict[str, Any]:
+    """Foot strikes and foot offs in a normal force (N, along the plate's or contact's normal) at
+    ``time`` (s, increasing): hysteresis (confirmed ``on_threshold`` N above the baseline, ended
+    below ``off_threshold``, both events timed at the ``off_threshold`` crossing), minimum stance
+    and swing durations (s), and the unloaded baseline estimated from the data (``baseline=None``:
+    the median of the lowest 10 % of the samples) or given. NaN samples are skipped. Returns a
+    dict: ``time``, ``event`` (``"foot_strike"``/``"foot_off"``), ``sample``, ``normal_force``
+    (measured at the event's first sample), ``stances`` (sample ranges), ``baseline``, ``noise``."""
+    t = _np.ascontiguousarray(_np.asarray(time, dtype=_np.float64))
+    f = _np.ascontiguousarray(_np.asarray(normal_force, dtype=_np.float64))
+    out = _copzmp.detect_events_batch(
+        t, f, float(on_threshold), float(off_threshold), float(min_stance), float(min_swing),
+        None if baseline is None else float(baseline),
+    )
+    out["event"] = _np.array(out["event"], dtype=object)
+    return out
+
+
+def write_mot(
+    path,
+    plates_or_time,
+    force: Optional[ArrayLike] = None,
+    point: Optional[ArrayLike] = None,
+    torque: Optional[ArrayLike] = None,
+    opensim_axes: bool = False,
+    prefixes: Optional[Sequence[str]] = None,
+) -> None:
+    """Writes ground reactions as an OpenSim external-loads ``.mot`` (docs/formats.md, "OpenSim
+    files"): per body ``i_ground_force_v*``, ``i_ground_force_p*``, ``i_ground_torque_*``.
+
+    Either ``write_mot(path, read_c3d_plates(file))`` — the same file as ``copzmp c3d file --mot``
+    (unloaded plates: zero force and torque at the plate centre) — or ``write_mot(path, time,
+    force, point, torque)`` with arrays ``(N, B, 3)`` (``(N, 3)`` for one body) in lab axes, SI; a
+    sample whose force or torque is NaN is written unloaded. ``opensim_axes`` rotates to
+    OpenSim's y-up axes: ``(x, y, z) -> (x, z, -y)``. ``prefixes`` default ``1_``, ``2_``, …"""
+    if isinstance(plates_or_time, Mapping):
+        d = plates_or_time
+        time = d["time"]
+        loaded = _np.asarray(d["cop_status"]) == 0
+        centre = _np.asarray(d["plate_corners"]).mean(axis=1)
+        force = _np.where(loaded[..., None], d["force"], _np.nan)
+        point = _np.where(loaded[..., None], d["cop"], centre[None, :, :])
+        free = _np.where(loaded, d["free_moment"], _np.nan)
+        torque = free[..., None] * _np.asarray(d["plate_normal"])[None, :, :]
+    else:
+        time = plates_or_time
+        if force is None or point is None:
+            raise ValueError("write_mot: give read_c3d_plates(...) or time, force, point (and torque)")
+    f = _np.asarray(force, dtype=_np.float64)
+    if f.ndim == 2:
+        f = f[:, None, :]
+    p = _np.asarray(point, dtype=_np.float64).reshape(f.shape)
+    m = _np.zeros_like(f) if torque is None else _np.asarray(torque, dtype=_np.float64).reshape(f.shape)
+    names = list(prefixes) if prefixes is not None else [f"{i + 1}_" for i in range(f.shape[1])]
+    c = _np.ascontiguousarray
+    _copzmp.write_mot_file(
+        _os.fspath(path), c(_np.asarray(time, dtype=_np.float64)), c(f), c(p), c(m), names, bool(opensim_axes)
+    )
 
 
 def analyze(trial_path, dataframe: Optional[bool] = None, zmp_area: bool = True) -> Tuple[Any, Dict[str, Any]]:

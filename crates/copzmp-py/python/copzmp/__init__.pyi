@@ -145,6 +145,31 @@ def read_c3d_plates(path: PathLike, threshold: float = ..., zero_baseline: bool 
     """C3D force plates, lab frame, SI: force, moment, CoP (eq. 13) per plate and sample, and the
     combined CoP or pseudo-CoP-ZMP."""
 
+def lowpass(x: ArrayLike, rate: float, cutoff: float, order: int = ...) -> np.ndarray:
+    """Zero-lag Butterworth low-pass (forward-backward, Winter's cut-off correction)."""
+
+def detect_events(
+    time: ArrayLike,
+    normal_force: ArrayLike,
+    on_threshold: float = ...,
+    off_threshold: float = ...,
+    min_stance: float = ...,
+    min_swing: float = ...,
+    baseline: Optional[float] = ...,
+) -> Dict[str, Any]:
+    """Foot strikes and foot offs of a normal-force series."""
+
+def write_mot(
+    path: PathLike,
+    plates_or_time: Any,
+    force: Optional[ArrayLike] = ...,
+    point: Optional[ArrayLike] = ...,
+    torque: Optional[ArrayLike] = ...,
+    opensim_axes: bool = ...,
+    prefixes: Optional[Sequence[str]] = ...,
+) -> None:
+    """Ground reactions as an OpenSim external-loads .mot file."""
+
 def analyze(trial_path: PathLike, dataframe: Optional[bool] = ..., zmp_area: bool = ...) -> Tuple[Any, Dict[str, Any]]:
     """A trial's time series (the columns of timeseries.csv) and summary."""
 
