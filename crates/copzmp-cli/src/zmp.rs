@@ -5,14 +5,13 @@ use std::path::PathBuf;
 
 use anyhow::{bail, Context};
 use copzmp::algorithms::differentiate::Scheme;
-use copzmp::algorithms::zmp_series::{
-    write_zmp_csv, zmp_series, zmp_series_of_segments, ZmpOptions, ZmpSample,
-};
+use copzmp::algorithms::zmp_series::{zmp_series, zmp_series_of_segments, ZmpOptions, ZmpSample};
 use copzmp::balance::DEFAULT_MIN_NORMAL_FORCE;
 use copzmp::io::lowpass::is_quaternion_column;
 use copzmp::io::motion::Motion;
+use copzmp::io::segments::{read_segment_model, segment_motion_from_table};
 use copzmp::io::table::Table;
-use copzmp::model::segments::{SegmentModel, SegmentMotion};
+use copzmp::io::zmp_csv::write_zmp_csv;
 use copzmp::model::{BaseJoint, Model, UrdfOptions};
 use copzmp::spatial::{Plane, Point3, Vec3};
 
@@ -120,9 +119,9 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             Motion::from_table(&model, &table, scheme).context("reading the motion file")?;
         zmp_series(&model, &motion, &options).context("computing the ZMP")?
     } else if let Some(toml) = &args.segments {
-        let model = SegmentModel::from_toml_file(toml).context("reading the segment file")?;
+        let model = read_segment_model(toml).context("reading the segment file")?;
         let table = read_motion_table(&args)?;
-        let motion = SegmentMotion::from_table(&model, &table, scheme)
+        let motion = segment_motion_from_table(&model, &table, scheme)
             .context("reading the segment motion file")?;
         zmp_series_of_segments(&model, &motion, &options).context("computing the ZMP")?
     } else {

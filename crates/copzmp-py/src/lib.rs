@@ -1329,7 +1329,7 @@ fn read_c3d_plates<'py>(
                 }
             }
         }
-        let plates: Vec<(Vec<f64>, [f64; 3])> = series
+        let plates: Vec<(Vec<f64>, [f64; 3], [f64; 3])> = series
             .plates
             .iter()
             .enumerate()
@@ -1337,7 +1337,8 @@ fn read_c3d_plates<'py>(
                 // Sample 0 of plate i is at index i (sample-major); its surface is the plate's.
                 let s = series.samples.get(i).map(|s| s.surface);
                 let normal = s.map(|s| v3(&s.normal)).unwrap_or([f64::NAN; 3]);
-                (p.plate.corners.iter().flat_map(p3).collect(), normal)
+                let centre = s.map(|s| p3(&s.point)).unwrap_or([f64::NAN; 3]);
+                (p.plate.corners.iter().flat_map(p3).collect(), normal, centre)
             })
             .collect();
         (o, plates)
@@ -1360,16 +1361,21 @@ fn read_c3d_plates<'py>(
             d.set_item(name, a)?;
         }
     }
-    let corners: Vec<f64> = plates.iter().flat_map(|(c, _)| c.iter().copied()).collect();
+    let corners: Vec<f64> = plates.iter().flat_map(|(c, _, _)| c.iter().copied()).collect();
     let normals: Vec<f64> = plates
         .iter()
-        .flat_map(|(_, nn)| nn.iter().copied())
+        .flat_map(|(_, nn, _)| nn.iter().copied())
+        .collect();
+    let centres: Vec<f64> = plates
+        .iter()
+        .flat_map(|(_, _, c)| c.iter().copied())
         .collect();
     d.set_item(
         "plate_corners",
         corners.into_pyarray(py).reshape([np, 4, 3])?,
     )?;
     d.set_item("plate_normal", normals.into_pyarray(py).reshape([np, 3])?)?;
+    d.set_item("plate_centre", centres.into_pyarray(py).reshape([np, 3])?)?;
     d.set_item("rate", series.rate)?;
     Ok(d)
 }

@@ -371,7 +371,9 @@ def read_c3d_plates(
     path, threshold: float = DEFAULT_PLATE_THRESHOLD, zero_baseline: bool = False
 ) -> Dict[str, Any]:
     """Force plates of a C3D file (lab frame, SI): per analog sample and plate the force, the
-    moment about the surface centre, the CoP (eq. 13), and the combined CoP or pseudo-CoP-ZMP."""
+    moment about the surface centre, the CoP (eq. 13), and the combined CoP or pseudo-CoP-ZMP;
+    per plate ``plate_corners`` (file units, as stored), ``plate_normal`` and ``plate_centre``
+    (the surface centre, m)."""
     return _copzmp.read_c3d_plates(_os.fspath(path), float(threshold), bool(zero_baseline))
 
 
@@ -432,7 +434,7 @@ def write_mot(
         d = plates_or_time
         time = d["time"]
         loaded = _np.asarray(d["cop_status"]) == 0
-        centre = _np.asarray(d["plate_corners"]).mean(axis=1)
+        centre = _np.asarray(d["plate_centre"])  # surface centres, m
         force = _np.where(loaded[..., None], d["force"], _np.nan)
         point = _np.where(loaded[..., None], d["cop"], centre[None, :, :])
         free = _np.where(loaded, d["free_moment"], _np.nan)

@@ -16,7 +16,8 @@
 //! - [`lowpass`]: zero-lag Butterworth low-pass (forward–backward, Winter's cut-off correction).
 //! - [`gait_events`]: foot strike and foot off from a contact's normal force (hysteresis,
 //!   minimum durations, unzeroed offsets).
-//! - [`zmp_series`]: the model ZMP over a whole motion, and its CSV output.
+//! - [`segments`]: whole-body quantities of a segment model (`SegmentModel::centroidal`).
+//! - [`zmp_series`]: the model ZMP over a whole motion (its CSV writer is `crate::io::zmp_csv`).
 
 pub mod centroidal;
 pub mod com;
@@ -25,4 +26,5 @@ pub mod gait_events;
 pub mod kinematics;
 pub mod lowpass;
 pub mod rnea;
+pub mod segments;
 pub mod zmp_series;

@@ -6,5 +6,8 @@ pub mod c3d;
 pub mod lowpass;
 pub mod motion;
 pub mod opensim;
+pub mod segments;
+pub mod stance;
 pub mod table;
 pub mod trial;
+pub mod zmp_csv;
