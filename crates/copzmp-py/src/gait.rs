@@ -134,33 +134,58 @@ fn write_mot_file(
             )));
         }
         Ok(a.as_slice()
-            .map_err(|_| PyValueError::new_err(format!("{name}: expected a C-contiguous float64 array")))?
+            .map_err(|_| {
+                PyValueError::new_err(format!("{name}: expected a C-contiguous float64 array"))
+            })?
             .to_vec())
     };
-    let (f, p, m) = (arr("force", &force)?, arr("point", &point)?, arr("torque", &torque)?);
-    if let Some(k) = t.iter().enumerate().position(|(k, v)| !v.is_finite() || (k > 0 && *v <= t[k - 1])) {
+    let (f, p, m) = (
+        arr("force", &force)?,
+        arr("point", &point)?,
+        arr("torque", &torque)?,
+    );
+    if let Some(k) = t
+        .iter()
+        .enumerate()
+        .position(|(k, v)| !v.is_finite() || (k > 0 && *v <= t[k - 1]))
+    {
         return Err(PyValueError::new_err(format!(
             "time[{k}] = {} is not finite or not after the previous time",
             t[k]
         )));
     }
-    let axes = if opensim_axes { OpenSimAxes::YUp } else { OpenSimAxes::Lab };
+    let axes = if opensim_axes {
+        OpenSimAxes::YUp
+    } else {
+        OpenSimAxes::Lab
+    };
     let v3 = |a: &[f64], i: usize| Vec3::new(a[3 * i], a[3 * i + 1], a[3 * i + 2]);
     let finite = |v: Vec3| v.iter().all(|x| x.is_finite());
     let mut samples = Vec::with_capacity(n * b);
     for body in 0..b {
         // First finite point of the body (for unloaded samples before any).
-        let first = (0..n).map(|k| v3(&p, k * b + body)).find(|v| finite(*v)).unwrap_or_else(Vec3::zeros);
+        let first = (0..n)
+            .map(|k| v3(&p, k * b + body))
+            .find(|v| finite(*v))
+            .unwrap_or_else(Vec3::zeros);
         let mut last = first;
         for k in 0..n {
             let i = k * b + body;
             let (fv, pv, mv) = (v3(&f, i), v3(&p, i), v3(&m, i));
             let r = if finite(fv) && finite(pv) && finite(mv) {
                 last = pv;
-                GroundReaction { force: fv, point: Point3::from(pv), torque: mv }
+                GroundReaction {
+                    force: fv,
+                    point: Point3::from(pv),
+                    torque: mv,
+                }
             } else {
                 let at = if finite(pv) { pv } else { last };
-                GroundReaction { force: Vec3::zeros(), point: Point3::from(at), torque: Vec3::zeros() }
+                GroundReaction {
+                    force: Vec3::zeros(),
+                    point: Point3::from(at),
+                    torque: Vec3::zeros(),
+                }
             };
             samples.push((k, body, r));
         }

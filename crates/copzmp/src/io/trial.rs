@@ -169,6 +169,17 @@ pub enum SensorSpec {
         /// 1 (normal force) or 3 (whole force).
         axes: u8,
     },
+    /// Ground reactions of an OpenSim `.mot` / `.sto` file (`io::opensim`): columns
+    /// `<prefix>ground_force_vx…`, `<prefix>ground_force_px…`, `<prefix>ground_torque_x…` (force
+    /// on the subject at the CoP, free moment), read in `frame` axes and turned to the lab's.
+    OpenSimGrf {
+        /// The `.mot` / `.sto` file.
+        file: PathBuf,
+        /// Column prefix (`1_`, `r_`, …; empty for OpenSim's unprefixed `ground_force_vx`).
+        prefix: String,
+        /// Axes of the file: OpenSim's y-up (`frame = "opensim"`, the default) or the lab's.
+        axes: crate::io::opensim::OpenSimAxes,
+    },
     /// A sensor kind this build parses but cannot use.
     Other {
         /// The `kind` value.
@@ -183,7 +194,8 @@ impl SensorSpec {
             SensorSpec::WorldWrench { file, .. }
             | SensorSpec::ForceTorque { file, .. }
             | SensorSpec::ForcePlate { file, .. }
-            | SensorSpec::LoadCells { file, .. } => Some(file),
+            | SensorSpec::LoadCells { file, .. }
+            | SensorSpec::OpenSimGrf { file, .. } => Some(file),
             SensorSpec::Other { .. } => None,
         }
     }
@@ -195,6 +207,7 @@ impl SensorSpec {
             SensorSpec::ForceTorque { .. } => "ft",
             SensorSpec::ForcePlate { .. } => "force_plate",
             SensorSpec::LoadCells { .. } => "load_cells",
+            SensorSpec::OpenSimGrf { .. } => "opensim_grf",
             SensorSpec::Other { kind } => kind,
         }
     }
@@ -216,6 +229,9 @@ pub struct ContactSpec {
     pub friction: Option<f64>,
     /// The sensor.
     pub sensor: SensorSpec,
+    /// `sensor.lowpass_hz`: zero-lag low-pass cut-off of the sensor's channels, Hz
+    /// (`algorithms::lowpass`, order 2 per pass), before anything is computed from them.
+    pub lowpass_hz: Option<f64>,
 }
 
 /// A parsed and checked trial.
@@ -239,6 +255,9 @@ pub struct Trial {
     pub surfaces: Vec<Surface>,
     /// Contacts, in file order.
     pub contacts: Vec<ContactSpec>,
+    /// `[motion] lowpass_hz` (or `[body] lowpass_hz`): zero-lag low-pass cut-off of the motion
+    /// columns before differentiation, Hz (quaternion columns excepted).
+    pub motion_lowpass_hz: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -276,6 +295,7 @@ struct RawModel {
 #[serde(deny_unknown_fields)]
 struct RawMotion {
     file: String,
+    lowpass_hz: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -283,6 +303,7 @@ struct RawMotion {
 struct RawBody {
     file: String,
     mass: f64,
+    lowpass_hz: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -314,6 +335,10 @@ struct RawSensor {
     mass_below: Option<f64>,
     com_below: Option<[f64; 3]>,
     bias: Option<[f64; 6]>,
+    // Zero-lag low-pass of the sensor's channels, Hz.
+    lowpass_hz: Option<f64>,
+    // `opensim_grf`: axes of the file.
+    frame: Option<String>,
     // Keys of sensor kinds this build does not use yet, accepted so their trials parse.
     cells: Option<toml::Value>,
     plate: Option<toml::Value>,
@@ -451,6 +476,13 @@ impl Checker {
             ));
         }
 
+        let motion_lowpass_hz = match (&raw.motion, &raw.body) {
+            (Some(m), _) if m.lowpass_hz.is_some() => {
+                self.lowpass("motion.lowpass_hz", m.lowpass_hz)?
+            }
+            (_, Some(b)) => self.lowpass("body.lowpass_hz", b.lowpass_hz)?,
+            _ => None,
+        };
         let body = self.check_body(raw.model, raw.motion, raw.body)?;
 
         if raw.surface.len() > MAX_SURFACES {
@@ -519,7 +551,20 @@ impl Checker {
             body,
             surfaces,
             contacts,
+            motion_lowpass_hz,
         })
+    }
+
+    /// A `lowpass_hz` value: positive and finite (the Nyquist limit is checked against the data's
+    /// rate when the files are read).
+    fn lowpass(&self, key: &str, hz: Option<f64>) -> Result<Option<f64>, TrialError> {
+        match hz {
+            Some(f) if !(f.is_finite() && f > 0.0) => Err(self.invalid(
+                key,
+                format!("{f} Hz: must be a positive cut-off frequency"),
+            )),
+            other => Ok(other),
+        }
     }
 
     fn check_body(
@@ -768,15 +813,36 @@ impl Checker {
                     axes,
                 }
             }
+            "opensim_grf" => {
+                let axes = match s.frame.as_deref() {
+                    None | Some("opensim") => crate::io::opensim::OpenSimAxes::YUp,
+                    Some("lab") => crate::io::opensim::OpenSimAxes::Lab,
+                    Some(other) => {
+                        return Err(self.invalid(
+                            key("sensor.frame"),
+                            format!("`{other}`: expected \"opensim\" (y-up) or \"lab\" (z-up)"),
+                        ))
+                    }
+                };
+                SensorSpec::OpenSimGrf {
+                    file: file(&s)?,
+                    prefix: s.columns.clone().unwrap_or_default(),
+                    axes,
+                }
+            }
             other => {
                 return Err(self.invalid(
                     key("sensor.kind"),
                     format!(
-                        "unknown kind `{other}` (known: world_wrench, ft, load_cells, force_plate)"
+                        "unknown kind `{other}` (known: world_wrench, ft, load_cells, force_plate, opensim_grf)"
                     ),
                 ))
             }
         };
+        if s.frame.is_some() && !matches!(sensor, SensorSpec::OpenSimGrf { .. }) {
+            return Err(self.invalid(key("sensor.frame"), "only for `opensim_grf` sensors"));
+        }
+        let lowpass_hz = self.lowpass(&key("sensor.lowpass_hz"), s.lowpass_hz)?;
         Ok(ContactSpec {
             name: c.name,
             link: c.link,
@@ -784,6 +850,7 @@ impl Checker {
             footprint,
             friction: c.friction,
             sensor,
+            lowpass_hz,
         })
     }
 }
