@@ -248,3 +248,35 @@ fn zmp_lowpass_filters_the_motion_and_needs_a_uniform_time_base() {
     assert!(msg.contains("uniform") && msg.contains("odd.csv"), "{msg}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn analyze_lists_the_contact_events_in_summary_and_report() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let dir = scratch("analyze");
+    let out = copzmp(&[
+        "analyze",
+        root.join("examples/flat.toml").to_str().unwrap(),
+        "-o",
+        dir.to_str().unwrap(),
+    ]);
+    ok(&out);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let events = summary["events"].as_array().expect("an events list");
+    // The biped lifts its right foot and puts it down (it bounces once at touch-down); the left
+    // foot stays loaded: no left event.
+    let right: Vec<(&str, f64)> = events
+        .iter()
+        .filter(|e| e["contact"] == "right")
+        .map(|e| (e["event"].as_str().unwrap(), e["time"].as_f64().unwrap()))
+        .collect();
+    assert!(events.iter().all(|e| e["contact"] == "right"), "{events:?}");
+    assert_eq!(right.first().map(|e| e.0), Some("foot_off"));
+    assert_eq!(right.get(1).map(|e| e.0), Some("foot_strike"));
+    // Between the lift-off and the touch-down the timeseries marks the right foot unloaded.
+    let (off, strike) = (right[0].1, right[1].1);
+    assert!(off > 2.5 && strike > off + 1.0 && strike < 5.0, "{right:?}");
+    let report = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(report.contains("<h2>Gait events</h2>") && report.contains("foot strike"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -1419,7 +1419,8 @@ fn analyze_trial<'py>(
             &spec.path.display().to_string(),
             &recording.time,
             &names,
-        );
+        )
+        .with_min_normal_force(spec.min_normal_force);
         let header = copzmp::analysis::output::header(&names);
         let col_names: Vec<String> = header.split(',').map(str::to_owned).collect();
         let mut cols: Vec<Column> = col_names

@@ -15,9 +15,11 @@
 //!    first (a force dip), then stances shorter than `min_stance` are dropped (a spike, a touch).
 //! 4. **Instants**: both events are placed where the force crosses the *contact level*
 //!    `baseline + off_threshold`, interpolated linearly between the two samples around the
-//!    crossing — a foot strike at the last upward crossing before the force exceeded
-//!    `on_threshold`, a foot off at the downward crossing that ended the stance. Strike and off
-//!    are measured at the same level, and the on threshold only confirms.
+//!    crossing — a foot strike at the upward crossing that began the run above that level
+//!    leading to the confirmation (dips below it shorter than `min_swing` do not end the run: a
+//!    touch-down that wavers around the level counts from its first crossing), a foot off at
+//!    the downward crossing that ended the stance. Strike and off are measured at the same
+//!    level, and the on threshold only confirms.
 //!
 //! A stance already under way at the first sample has no foot strike, one still under way at the
 //! last sample no foot off. A non-finite sample carries no information: it is skipped (the state
@@ -241,18 +243,30 @@ pub fn detect_gait_events(
     let mut stances: Vec<(usize, usize)> = Vec::new();
     let mut on = false;
     let mut start = 0usize;
-    let mut above_since = 0usize; // first valid index of the current run above `level`
+    // First valid index of the current run above `level`, dips below it shorter than
+    // `min_swing` bridged (a touch-down that wavers around the level before loading), and the
+    // first index of the current dip.
+    let mut run_start: Option<usize> = None;
+    let mut dip_start: Option<usize> = None;
     for (j, &i) in valid.iter().enumerate() {
         let f = normal_force[i];
         if f < level {
-            above_since = j + 1;
+            dip_start.get_or_insert(j);
+        } else {
+            match dip_start.take() {
+                Some(d) if times[i] - times[valid[d]] >= o.min_swing => run_start = Some(j),
+                _ => {
+                    run_start.get_or_insert(j);
+                }
+            }
         }
         if !on && f > confirm {
             on = true;
-            start = above_since.min(j);
+            start = run_start.unwrap_or(j);
         } else if on && f < level {
             on = false;
             stances.push((start, j));
+            run_start = None;
         }
     }
     if on {

@@ -155,7 +155,8 @@ pub fn analyze_recording(
         &trial.path.display().to_string(),
         &recording.time,
         &names,
-    );
+    )
+    .with_min_normal_force(trial.min_normal_force);
     let mut plot = PlotData::new(n, &names);
     let csv_path = out_dir.join("timeseries.csv");
     let step = (n / 100).max(1 << 12);
@@ -195,6 +196,11 @@ pub fn analyze_recording(
 
     let t = Instant::now();
     if options.plots {
+        plot.events = summary
+            .events
+            .iter()
+            .map(|e| (e.time, e.event == "foot_strike"))
+            .collect();
         let plots = write_plots(out_dir, &plot).map_err(|e| AnalysisError::Io {
             path: out_dir.to_path_buf(),
             source: std::io::Error::other(e.to_string()),

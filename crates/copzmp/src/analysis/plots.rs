@@ -75,6 +75,9 @@ pub struct PlotData {
     /// ZMP support areas (sample time, s; world vertices, closed) at up to [`ZMP_AREA_INSTANTS`]
     /// instants spread over the trial.
     pub zmp_areas: Vec<(f64, Vec<[f64; 3]>)>,
+    /// Gait events `(time s, foot strike?)`, marked on the time plots (from
+    /// [`crate::analysis::summary::Summary::events`], set before [`write_plots`]).
+    pub events: Vec<(f64, bool)>,
     last_loaded: Option<u64>,
 }
 
@@ -115,6 +118,7 @@ impl PlotData {
             polygons: Vec::new(),
             zmp_area_margin: Vec::with_capacity(cap),
             zmp_areas: Vec::new(),
+            events: Vec::new(),
             last_loaded: None,
         }
     }
@@ -421,6 +425,28 @@ fn shade<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Vertical marks at the gait events: foot strikes dark green, foot offs purple.
+fn event_marks<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    events: &[(f64, bool)],
+    y0: f64,
+    y1: f64,
+) -> DrawResult {
+    let strike = RGBColor(0, 110, 50);
+    let off = RGBColor(120, 40, 140);
+    chart
+        .draw_series(events.iter().map(|&(t, is_strike)| {
+            let c = if is_strike { strike } else { off };
+            PathElement::new(vec![(t, y0), (t, y1)], c.stroke_width(1))
+        }))
+        .map_err(err)?;
+    Ok(())
+}
+
 fn time_range(d: &PlotData) -> (f64, f64) {
     let t0 = d.spans.first().map_or(0.0, |s| s.0);
     let t1 = d.spans.last().map_or(1.0, |s| s.1);
@@ -447,7 +473,7 @@ fn components<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -
         let (y0, y1) = padded(range(values).unwrap_or((-0.5, 0.5)), 0.02);
         let mut chart = ChartBuilder::on(area)
             .caption(
-                format!("{name} against time (shaded: double support orange, flight blue)"),
+                format!("{name} against time (shaded: double support orange, flight blue; lines: foot strike green, foot off purple)"),
                 (FAMILY, 16),
             )
             .margin(10)
@@ -463,6 +489,7 @@ fn components<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -
             .draw()
             .map_err(err)?;
         shade(&mut chart, &d.spans, y0, y1)?;
+        event_marks(&mut chart, &d.events, y0, y1)?;
         for (values, color, width, label) in [
             (&d.cop, COP, 5, "CoP / pseudo-CoP-ZMP"),
             (&d.zmp, ZMP, 2, "ZMP (model)"),

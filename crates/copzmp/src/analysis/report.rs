@@ -154,6 +154,7 @@ pub fn html(summary: &Summary, dir: &Path) -> String {
         let _ = writeln!(h, "<tr><th>{}</th><td>{}</td></tr>", escape(&k), escape(&v));
     }
     h.push_str("</table>\n");
+    h.push_str(&events_table(summary));
     for (stem, title) in PLOTS {
         let _ = writeln!(h, "<figure id=\"{stem}\">");
         match std::fs::read_to_string(dir.join(format!("{stem}.svg"))) {
@@ -169,6 +170,34 @@ pub fn html(summary: &Summary, dir: &Path) -> String {
         );
     }
     h.push_str("<p>Time series: <code>timeseries.csv</code>; summary: <code>summary.json</code>.</p>\n</body>\n</html>\n");
+    h
+}
+
+/// The gait events of the contacts as an HTML table (empty without events).
+///
+/// ```
+/// use copzmp::analysis::report::events_table;
+/// use copzmp::analysis::summary::SummaryBuilder;
+/// assert_eq!(events_table(&SummaryBuilder::new("t", "", "t.toml", &[0.0], &[]).finish()), "");
+/// ```
+pub fn events_table(summary: &Summary) -> String {
+    if summary.events.is_empty() {
+        return String::new();
+    }
+    let mut h = String::from(
+        "<h2>Gait events</h2>\n<table>\n<tr><th>time (s)</th><th>contact</th><th>event</th><th>normal force (N)</th></tr>\n",
+    );
+    for e in &summary.events {
+        let _ = writeln!(
+            h,
+            "<tr><td>{:.4}</td><td>{}</td><td>{}</td><td>{:.1}</td></tr>",
+            e.time,
+            escape(&e.contact),
+            e.event.replace('_', " "),
+            e.normal_force
+        );
+    }
+    h.push_str("</table>\n");
     h
 }
 

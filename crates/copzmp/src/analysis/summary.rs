@@ -66,6 +66,41 @@ pub struct ContactSummary {
     pub max_normal_force: Option<f64>,
 }
 
+/// A gait event of one contact (`algorithms::gait_events` on its normal force).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ContactEvent {
+    /// Instant, s.
+    pub time: f64,
+    /// Contact name.
+    pub contact: String,
+    /// `foot_strike` or `foot_off`.
+    pub event: &'static str,
+    /// Normal force at the event's first sample, N.
+    pub normal_force: f64,
+}
+
+/// The detector settings of [`Summary::events`] for a trial whose contacts count as loaded
+/// above `min_normal_force` (N): calibrated sensors, so a zero baseline; events timed at
+/// `min_normal_force` and confirmed at `min_normal_force + 10 N`; stances and swings of
+/// at least 0.03 s (a robot foot that bounces off at touch-down makes a real, short contact;
+/// the gait-lab defaults of [`crate::algorithms::gait_events::EventOptions`] would drop it).
+///
+/// ```
+/// let o = copzmp::analysis::summary::contact_event_options(5.0);
+/// assert_eq!((o.off_threshold, o.on_threshold), (5.0, 15.0));
+/// ```
+pub fn contact_event_options(
+    min_normal_force: f64,
+) -> crate::algorithms::gait_events::EventOptions {
+    crate::algorithms::gait_events::EventOptions {
+        on_threshold: min_normal_force + 10.0,
+        off_threshold: min_normal_force,
+        baseline: crate::algorithms::gait_events::Baseline::Zero,
+        min_stance: 0.03,
+        min_swing: 0.03,
+    }
+}
+
 /// The summary written to `summary.json` and printed by the CLI.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
@@ -106,6 +141,8 @@ pub struct Summary {
     pub undefined: BTreeMap<String, BTreeMap<String, usize>>,
     /// Per-contact figures.
     pub contacts: Vec<ContactSummary>,
+    /// Gait events of every contact, in time order ([`contact_event_options`]).
+    pub events: Vec<ContactEvent>,
 }
 
 #[derive(Default, Clone, Copy)]
@@ -166,6 +203,9 @@ pub struct SummaryBuilder {
     contact_undefined: Vec<[usize; Status::ALL.len()]>,
     contact_loaded: Vec<usize>,
     contact_max_force: Vec<Option<f64>>,
+    /// Normal force of each contact at each sample (NaN: unknown), for the events.
+    contact_normal_force: Vec<Vec<f64>>,
+    event_options: crate::algorithms::gait_events::EventOptions,
     trial: String,
     description: String,
     trial_file: String,
@@ -204,10 +244,25 @@ impl SummaryBuilder {
             contact_undefined: vec![[0; Status::ALL.len()]; k],
             contact_loaded: vec![0; k],
             contact_max_force: vec![None; k],
+            contact_normal_force: vec![vec![f64::NAN; time.len()]; k],
+            event_options: contact_event_options(crate::balance::DEFAULT_MIN_NORMAL_FORCE),
             trial: trial.to_owned(),
             description: description.to_owned(),
             trial_file: trial_file.to_owned(),
         }
+    }
+
+    /// Events are detected with the loaded threshold `min_normal_force` (N) of the trial
+    /// ([`contact_event_options`]; default `balance::DEFAULT_MIN_NORMAL_FORCE`).
+    ///
+    /// ```
+    /// use copzmp::analysis::summary::SummaryBuilder;
+    /// let b = SummaryBuilder::new("t", "", "t.toml", &[0.0], &[]).with_min_normal_force(20.0);
+    /// assert!(b.finish().events.is_empty());
+    /// ```
+    pub fn with_min_normal_force(mut self, min_normal_force: f64) -> Self {
+        self.event_options = contact_event_options(min_normal_force);
+        self
     }
 
     fn sample_seconds(&self, i: usize) -> f64 {
@@ -278,6 +333,12 @@ impl SummaryBuilder {
             if let Err(st) = c.cop {
                 self.contact_undefined[i][status_index(st)] += 1;
             }
+            if let (Ok(f), Some(slot)) = (
+                c.normal_force,
+                self.contact_normal_force[i].get_mut(s.index),
+            ) {
+                *slot = f;
+            }
             if let Ok(f) = c.normal_force {
                 let m = &mut self.contact_max_force[i];
                 if m.is_none_or(|v| f > v) {
@@ -310,6 +371,23 @@ impl SummaryBuilder {
         for (name, row) in self.contact_names.iter().zip(&self.contact_undefined) {
             undefined.insert(format!("{name}.cop"), counts(row));
         }
+        let mut events = Vec::new();
+        for (name, f) in self.contact_names.iter().zip(&self.contact_normal_force) {
+            // The times are the recording's (strictly increasing) and the options valid.
+            if let Ok(d) = crate::algorithms::gait_events::detect_gait_events(
+                &self.time,
+                f,
+                &self.event_options,
+            ) {
+                events.extend(d.events.iter().map(|e| ContactEvent {
+                    time: e.time,
+                    contact: name.clone(),
+                    event: e.kind.code(),
+                    normal_force: e.normal_force,
+                }));
+            }
+        }
+        events.sort_by(|a, b| a.time.total_cmp(&b.time));
         let terrain_codes = [
             "none",
             "one_plane",
@@ -362,6 +440,7 @@ impl SummaryBuilder {
                     max_normal_force: self.contact_max_force[i],
                 })
                 .collect(),
+            events,
         }
     }
 }
@@ -458,6 +537,22 @@ impl Summary {
                 out,
                 "  minimum ZMP support-area margin: {:.4} m at t = {:.3} s",
                 m.min, m.time
+            );
+        }
+        if !self.events.is_empty() {
+            let per: Vec<String> = self
+                .contacts
+                .iter()
+                .map(|c| {
+                    let n = self.events.iter().filter(|e| e.contact == c.name).count();
+                    format!("{} {n}", c.name)
+                })
+                .collect();
+            let _ = writeln!(
+                out,
+                "  gait events: {} ({})",
+                self.events.len(),
+                per.join(", ")
             );
         }
         let mut lines = Vec::new();

@@ -559,10 +559,9 @@ impl Checker {
     /// rate when the files are read).
     fn lowpass(&self, key: &str, hz: Option<f64>) -> Result<Option<f64>, TrialError> {
         match hz {
-            Some(f) if !(f.is_finite() && f > 0.0) => Err(self.invalid(
-                key,
-                format!("{f} Hz: must be a positive cut-off frequency"),
-            )),
+            Some(f) if !(f.is_finite() && f > 0.0) => {
+                Err(self.invalid(key, format!("{f} Hz: must be a positive cut-off frequency")))
+            }
             other => Ok(other),
         }
     }
