@@ -280,3 +280,154 @@ fn analyze_lists_the_contact_events_in_summary_and_report() {
     assert!(report.contains("<h2>Gait events</h2>") && report.contains("foot strike"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A trial whose right contact is an OpenSim ground-reaction file (`kind = "opensim_grf"`, y-up)
+/// made from the flat example's contact truth gives the same CoP as the same truth read as a
+/// world wrench.
+#[test]
+fn opensim_grf_contacts_equal_the_world_wrenches_they_came_from() {
+    use copzmp::io::opensim::{ExternalLoads, GroundReaction};
+    use copzmp::io::table::Table;
+    use copzmp::spatial::{Point3, Vec3};
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .unwrap();
+    let dir = scratch("opensim-grf");
+    let truth = Table::read_csv(&root.join("examples/flat/contacts_truth.csv")).unwrap();
+    let time = truth.column("time").unwrap().to_vec();
+    let mut samples = Vec::new();
+    for k in 0..time.len() {
+        for c in ["left", "right"] {
+            let v = |s: &str| truth.column(&format!("{c}.{s}")).unwrap()[k];
+            let f = Vec3::new(v("fx"), v("fy"), v("fz"));
+            let (mx, my, mz) = (v("mx"), v("my"), v("mz"));
+            // CoP on z = 0 and free moment from the moment about the origin.
+            let r = if f.z > 5.0 {
+                let (px, py) = (-my / f.z, mx / f.z);
+                GroundReaction {
+                    force: f,
+                    point: Point3::new(px, py, 0.0),
+                    torque: Vec3::new(0.0, 0.0, mz - px * f.y + py * f.x),
+                }
+            } else {
+                GroundReaction {
+                    force: Vec3::zeros(),
+                    point: Point3::origin(),
+                    torque: Vec3::zeros(),
+                }
+            };
+            samples.push(GroundReaction {
+                force: OpenSimAxes::YUp.from_lab(r.force),
+                point: Point3::from(OpenSimAxes::YUp.from_lab(r.point.coords)),
+                torque: OpenSimAxes::YUp.from_lab(r.torque),
+            });
+        }
+    }
+    let loads = ExternalLoads {
+        time,
+        prefixes: vec!["1_".into(), "2_".into()],
+        samples,
+        axes: OpenSimAxes::YUp,
+    };
+    let mot = dir.join("grf.mot");
+    let mut text = Vec::new();
+    loads.write_mot("grf", &mut text).unwrap();
+    std::fs::write(&mot, text).unwrap();
+    let flat = std::fs::read_to_string(root.join("examples/flat.toml")).unwrap();
+    let head: String = flat
+        .split("[[contact]]")
+        .next()
+        .unwrap()
+        .replace(
+            "urdf = \"biped/biped.urdf\"",
+            &format!(
+                "urdf = \"{}\"",
+                root.join("examples/biped/biped.urdf").display()
+            ),
+        )
+        .replace(
+            "file = \"flat/motion.csv\"",
+            &format!(
+                "file = \"{}\"",
+                root.join("examples/flat/motion.csv").display()
+            ),
+        );
+    let contact = |name: &str, sensor: String| {
+        format!(
+            "[[contact]]\nname = \"{name}\"\nsurface = \"floor\"\n\n[contact.sensor]\n{sensor}\n"
+        )
+    };
+    let truth_path = root.join("examples/flat/contacts_truth.csv");
+    let a = format!(
+        "{head}{}{}",
+        contact(
+            "left",
+            format!(
+                "kind = \"world_wrench\"\nfile = \"{}\"",
+                truth_path.display()
+            )
+        ),
+        contact(
+            "right",
+            format!(
+                "kind = \"world_wrench\"\nfile = \"{}\"",
+                truth_path.display()
+            )
+        )
+    );
+    let b = format!(
+        "{head}{}{}",
+        // The CSV contact gives the time base (a URDF motion does not, in this build).
+        contact(
+            "left",
+            format!(
+                "kind = \"world_wrench\"\nfile = \"{}\"",
+                truth_path.display()
+            )
+        ),
+        contact(
+            "right",
+            format!(
+                "kind = \"opensim_grf\"\nfile = \"{}\"\ncolumns = \"2_\"\nframe = \"opensim\"",
+                mot.display()
+            )
+        )
+    );
+    std::fs::write(dir.join("a.toml"), a).unwrap();
+    std::fs::write(dir.join("b.toml"), b).unwrap();
+    for t in ["a", "b"] {
+        let out = copzmp(&[
+            "analyze",
+            dir.join(format!("{t}.toml")).to_str().unwrap(),
+            "-o",
+            dir.join(t).to_str().unwrap(),
+            "--no-plots",
+        ]);
+        ok(&out);
+    }
+    let col = |t: &str, name: &str| -> Vec<String> {
+        let text = std::fs::read_to_string(dir.join(t).join("timeseries.csv")).unwrap();
+        let mut lines = text.lines();
+        let i = lines
+            .next()
+            .unwrap()
+            .split(',')
+            .position(|c| c == name)
+            .unwrap();
+        lines
+            .map(|l| l.split(',').nth(i).unwrap().to_string())
+            .collect()
+    };
+    for name in ["cop.x", "cop.y", "phase"] {
+        let (x, y) = (col("a", name), col("b", name));
+        assert_eq!(x.len(), y.len());
+        for (k, (p, q)) in x.iter().zip(&y).enumerate() {
+            match (p.parse::<f64>(), q.parse::<f64>()) {
+                (Ok(p), Ok(q)) => assert!((p - q).abs() < 1e-9, "{name} row {k}: {p} vs {q}"),
+                _ => assert_eq!(p, q, "{name} row {k}"),
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -85,6 +85,9 @@ pub enum AnalysisError {
     /// The segment model or the segment motion is invalid.
     #[error(transparent)]
     Segments(#[from] SegmentError),
+    /// An OpenSim `.mot` / `.sto` file cannot be read or lacks the columns.
+    #[error(transparent)]
+    OpenSim(#[from] crate::io::opensim::StorageError),
     /// A C3D file could not be read or has no usable force plates.
     #[error("{file}: {source}")]
     C3d {

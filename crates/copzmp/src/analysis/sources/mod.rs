@@ -9,6 +9,7 @@
 //! | `ft` | [`force_torque`] | [`ForceTorque`] |
 //! | `load_cells` | [`load_cells`] | [`LoadCells`] |
 //! | `force_plate` | [`force_plate`] | [`ForcePlate`] |
+//! | `opensim_grf` | [`opensim_grf`] | [`OpenSimGrf`] |
 //! | `[body] kind = "com"` | [`center_of_mass`] | [`CenterOfMass`] |
 //! | `[model]` (URDF) | [`urdf`] | [`UrdfBody`] |
 //! | `[body] kind = "segments"` | [`segments`] | [`SegmentBody`] |
@@ -25,6 +26,7 @@ pub mod center_of_mass;
 pub mod force_plate;
 pub mod force_torque;
 pub mod load_cells;
+pub mod opensim_grf;
 pub mod segments;
 pub mod urdf;
 pub mod world_wrench;
@@ -36,6 +38,7 @@ pub use error::AnalysisError;
 pub use force_plate::{nearest_plate_sample, ForcePlate};
 pub use force_torque::ForceTorque;
 pub use load_cells::LoadCells;
+pub use opensim_grf::OpenSimGrf;
 pub use recording::{nearest_surface, Recording, Workspace, SURFACE_TOLERANCE, TIME_TOLERANCE};
 pub use segments::SegmentBody;
 pub use urdf::UrdfBody;
@@ -304,6 +307,9 @@ pub fn contact_source(
             axes,
         } => Box::new(LoadCells::load(file, prefix, cells, *axes, cx)?),
         SensorSpec::ForcePlate { file, plate } => Box::new(ForcePlate::load(i, file, *plate, cx)?),
+        SensorSpec::OpenSimGrf { file, prefix, axes } => {
+            Box::new(OpenSimGrf::load(file, prefix, *axes)?)
+        }
         other => {
             return Err(AnalysisError::Unsupported {
                 file: cx.trial_file.clone(),

@@ -90,6 +90,14 @@ impl Recording {
                 Some(link) if has_model => Some(cx.frame(format!("contact[{i}].link"), link)?),
                 _ => None,
             });
+            if c.lowpass_hz.is_some() {
+                // Parsed (io::trial) but not yet applied to the sources: refused, not ignored.
+                return Err(AnalysisError::Unsupported {
+                    file: cx.trial_file.clone(),
+                    key: format!("contact[{i}].sensor.lowpass_hz"),
+                    what: "low-pass filtering of a sensor in `analyze`".to_owned(),
+                });
+            }
             let source = contact_source(&c.sensor, i, &mut cx)?;
             match (source.surface(), c.surface) {
                 (Some(plane), _) => contact_planes.push(plane),
@@ -101,6 +109,14 @@ impl Recording {
                 }
             }
             contacts.push(source);
+        }
+        if trial.motion_lowpass_hz.is_some() {
+            return Err(AnalysisError::Unsupported {
+                file: cx.trial_file.clone(),
+                key: "motion.lowpass_hz".to_owned(),
+                what: "low-pass filtering of the motion in `analyze` (use `copzmp zmp --lowpass`)"
+                    .to_owned(),
+            });
         }
         let body = body_source(trial.body.as_ref(), &mut cx)?;
         let trial_file = cx.trial_file.clone();
