@@ -122,12 +122,8 @@ fn offset_noise_spikes_and_dips_do_not_fool_it() {
     }
     // A 3 ms, 150 N spike in the first swing (a cable knock) and a 20 ms dip to the baseline
     // inside the second stance (a force drop below the off threshold).
-    for k in 1150..1153 {
-        f[k] += 150.0;
-    }
-    for k in 1700..1720 {
-        f[k] = -42.0;
-    }
+    f[1150..1153].iter_mut().for_each(|v| *v += 150.0);
+    f[1700..1720].iter_mut().for_each(|v| *v = -42.0);
     let o = EventOptions::default();
     let d = detect_gait_events(&t, &f, &o).unwrap();
     assert!((d.baseline + 42.0).abs() < 4.0, "baseline {}", d.baseline);

@@ -10,10 +10,13 @@ use proptest::prelude::*;
 /// ~1e3 N. 1e-9 is the requirement.
 const SCIPY_TOLERANCE: f64 = 1e-9;
 
+/// One reference case: order per pass, cut-off (Hz), sample rate (Hz), input, scipy's output.
+type Case = (usize, f64, f64, Vec<f64>, Vec<f64>);
+
 #[test]
 fn matches_scipy_filtfilt() {
     let text = include_str!("data/lowpass/scipy_filtfilt.csv");
-    let mut cases: Vec<(usize, f64, f64, Vec<f64>, Vec<f64>)> = Vec::new();
+    let mut cases: Vec<Case> = Vec::new();
     for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
         let v: Vec<&str> = line.split(',').collect();
         let case: usize = v[0].parse().unwrap();

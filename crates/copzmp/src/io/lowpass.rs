@@ -55,7 +55,8 @@ pub fn uniform_rate(times: &[f64]) -> Result<f64, String> {
     }
     for (k, w) in times.windows(2).enumerate() {
         let step = w[1] - w[0];
-        if !((step - mean).abs() <= UNIFORM_STEP_TOLERANCE * mean) {
+        let close = (step - mean).abs() <= UNIFORM_STEP_TOLERANCE * mean; // false for NaN
+        if !close {
             return Err(format!(
                 "step {step} s between rows {} and {} differs from the mean step {mean} s by more than {} %",
                 k + 1,

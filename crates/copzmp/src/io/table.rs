@@ -359,7 +359,8 @@ impl Table {
         self.require_complete(&[name])?;
         let column = self.column(name)?;
         for (row, pair) in column.windows(2).enumerate() {
-            if !(pair[1] > pair[0]) {
+            let increasing = pair[1] > pair[0]; // false for NaN
+            if !increasing {
                 return Err(TableError::NotIncreasing {
                     file: self.file.clone(),
                     line: self.line_of_row(row + 1),
