@@ -1,4 +1,4 @@
-//! C3D reader and force-plate pipeline on arbitrary bytes: must return Ok or a typed error, on
+//! C3D reader, force-plate pipeline and lab events on arbitrary bytes: must return Ok or a typed error, on
 //! the strict and the tolerant paths (repaired parameter offsets, cut sections, frame-count and
 //! analog-layout conflicts, per-plate statuses) and with every sign and unit option. The first
 //! input byte picks the options; the rest is the file (seed with tests/bad_inputs/c3d).
@@ -28,6 +28,7 @@ fuzz_target!(|data: &[u8]| {
                 let _ = (w.code(), w.to_string());
             }
             let _ = c3d.force_plates(&options);
+            let _ = c3d.lab_events(bytes);
             if let Ok(series) = c3d.force_plate_series(&options) {
                 // Every plate either computes or has a status; the CSV writer handles both.
                 let mut out = Vec::new();

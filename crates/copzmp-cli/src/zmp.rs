@@ -7,12 +7,14 @@ use anyhow::{bail, Context};
 use copzmp::algorithms::differentiate::Scheme;
 use copzmp::algorithms::zmp_series::{zmp_series, zmp_series_of_segments, ZmpOptions, ZmpSample};
 use copzmp::balance::DEFAULT_MIN_NORMAL_FORCE;
+use copzmp::io::lowpass::is_quaternion_column;
 use copzmp::io::mcap::{read_motion, GapLimit, MotionTopics, TimeSource};
 use copzmp::io::motion::Motion;
 use copzmp::io::robot::load_robot;
-use copzmp::io::segments::{read_segment_model, read_segment_motion};
+use copzmp::io::segments::{read_segment_model, segment_motion_from_table};
+use copzmp::io::table::Table;
 use copzmp::io::zmp_csv::write_zmp_csv;
-use copzmp::model::{BaseJoint, UrdfOptions};
+use copzmp::model::{BaseJoint, Model, UrdfOptions};
 use copzmp::spatial::{Plane, Point3, Vec3};
 
 const EXAMPLES: &str = "\
@@ -22,6 +24,7 @@ Examples:
   copzmp zmp --model arm.urdf --fixed-base --motion arm.csv --plane 0,0,0.1,0,0,1 -o zmp.csv
   copzmp zmp --segments segments.toml --motion capture.csv --differentiate savgol:21:3 -o zmp.csv
   copzmp zmp --model robot.urdf --motion run.mcap --joint-states /joint_states --base-pose /odom -o zmp.csv
+  copzmp zmp --segments segments.toml --motion capture.csv --lowpass 6 -o zmp.csv
 
 Output columns (docs/formats.md, \"ZMP output\"): time, mass, com.x..z, com_acc.x..z, dhg.x..z,
 zmp.x..z, status (`ok`, or why the ZMP is undefined, e.g. `no_contact`: its cells are then empty).";
@@ -78,6 +81,14 @@ pub struct Args {
     /// `savgol:WINDOW:ORDER` (Savitzky–Golay, for noisy capture data).
     #[arg(long, value_name = "SCHEME", default_value = "central")]
     differentiate: String,
+    /// Zero-lag Butterworth low-pass of the motion columns before differentiation, cut-off in
+    /// Hz (double pass, Winter's correction; quaternion columns are left as they are). The time
+    /// base must be uniform.
+    #[arg(long, value_name = "HZ")]
+    lowpass: Option<f64>,
+    /// Order of each pass of --lowpass.
+    #[arg(long, value_name = "N", default_value_t = copzmp::algorithms::lowpass::DEFAULT_ORDER, requires = "lowpass")]
+    lowpass_order: usize,
     /// Output CSV (written atomically).
     #[arg(short = 'o', long = "output", value_name = "CSV")]
     output: PathBuf,
@@ -140,6 +151,17 @@ fn read_bag_motion(model: &Model, args: &Args, scheme: Scheme) -> anyhow::Result
     Ok(motion)
 }
 
+/// The motion file as a table, low-pass filtered when `--lowpass` is given.
+fn read_motion_table(args: &Args) -> anyhow::Result<Table> {
+    let mut table = Table::read_csv(&args.motion).context("reading the motion file")?;
+    if let Some(hz) = args.lowpass {
+        table
+            .lowpass_columns("time", args.lowpass_order, hz, is_quaternion_column)
+            .with_context(|| format!("--lowpass {hz}"))?;
+    }
+    Ok(table)
+}
+
 /// Runs `copzmp zmp`.
 pub fn run(args: Args) -> anyhow::Result<()> {
     let scheme = Scheme::parse(&args.differentiate).context("--differentiate")?;
@@ -171,14 +193,19 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         }
         let model = robot.model;
         let motion = if is_mcap(&args.motion) {
+            if args.lowpass.is_some() {
+                bail!("--lowpass filters CSV motion columns; a bag --motion is resampled, not filtered (filter the bag's topics, or export them to CSV)");
+            }
             read_bag_motion(&model, &args, scheme)?
         } else {
-            Motion::read_csv(&model, &args.motion, scheme).context("reading the motion file")?
+            let table = read_motion_table(&args)?;
+            Motion::from_table(&model, &table, scheme).context("reading the motion file")?
         };
         zmp_series(&model, &motion, &options).context("computing the ZMP")?
     } else if let Some(toml) = &args.segments {
         let model = read_segment_model(toml).context("reading the segment file")?;
-        let motion = read_segment_motion(&model, &args.motion, scheme)
+        let table = read_motion_table(&args)?;
+        let motion = segment_motion_from_table(&model, &table, scheme)
             .context("reading the segment motion file")?;
         zmp_series_of_segments(&model, &motion, &options).context("computing the ZMP")?
     } else {

@@ -137,7 +137,7 @@ fn info_describes_a_file_without_plates_and_the_series_refuses_it() {
         "2 points",
         "8 analog channels",
         "0 force plates",
-        "0 events",
+        "0 lab events",
         "warnings",
     ] {
         assert!(info.contains(part), "{part}: {info}");

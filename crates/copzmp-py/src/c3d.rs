@@ -106,12 +106,13 @@ pub(crate) fn read_c3d_plates<'py>(
                 }
             }
         }
-        let plates: Vec<(Vec<f64>, [f64; 3])> = series
+        let plates: Vec<(Vec<f64>, [f64; 3], [f64; 3])> = series
             .plates
             .iter()
             .enumerate()
             .map(|(_, p)| match p.usable() {
-                // Corners in metres (the plate's length unit), normal toward the subject.
+                // Corners in metres (the plate's length unit), normal toward the subject, the
+                // surface centre in metres.
                 Some(plate) => (
                     plate
                         .corners
@@ -119,8 +120,9 @@ pub(crate) fn read_c3d_plates<'py>(
                         .flat_map(|c| p3(&Point3::from(c.coords * plate.length_unit)))
                         .collect(),
                     v3(&plate.surface.normal),
+                    p3(&plate.surface.point),
                 ),
-                None => (vec![f64::NAN; 12], [f64::NAN; 3]),
+                None => (vec![f64::NAN; 12], [f64::NAN; 3], [f64::NAN; 3]),
             })
             .collect();
         (o, plates)
@@ -143,10 +145,17 @@ pub(crate) fn read_c3d_plates<'py>(
             d.set_item(name, a)?;
         }
     }
-    let corners: Vec<f64> = plates.iter().flat_map(|(c, _)| c.iter().copied()).collect();
+    let corners: Vec<f64> = plates
+        .iter()
+        .flat_map(|(c, _, _)| c.iter().copied())
+        .collect();
     let normals: Vec<f64> = plates
         .iter()
-        .flat_map(|(_, nn)| nn.iter().copied())
+        .flat_map(|(_, nn, _)| nn.iter().copied())
+        .collect();
+    let centres: Vec<f64> = plates
+        .iter()
+        .flat_map(|(_, _, c)| c.iter().copied())
         .collect();
     d.set_item(
         "plate_corners",
@@ -167,6 +176,7 @@ pub(crate) fn read_c3d_plates<'py>(
         warnings.append(item)?;
     }
     d.set_item("warnings", warnings)?;
+    d.set_item("plate_centre", centres.into_pyarray(py).reshape([np, 3])?)?;
     d.set_item("rate", series.rate)?;
     Ok(d)
 }

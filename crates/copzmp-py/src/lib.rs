@@ -10,13 +10,14 @@
 //!   to Python) set and its numbers NaN: the status says why, the numbers are never read without it.
 //!
 //! One file per area of the library, as Pinocchio's bindings mirror its modules: `balance`,
-//! `support`, `model`, `c3d`, `analysis`; `convert` holds what they share.
+//! `support`, `model`, `c3d`, `analysis`, `gait`; `convert` holds what they share.
 #![forbid(unsafe_code)]
 
 mod analysis;
 mod balance;
 mod c3d;
 mod convert;
+mod gait;
 mod model;
 mod support;
 
@@ -30,6 +31,7 @@ fn _copzmp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     model::register(m)?;
     c3d::register(m)?;
     analysis::register(m)?;
+    gait::register(m)?;
     m.add("STATUS_CODES", convert::STATUS_CODES.to_vec())?;
     m.add("TERRAIN_CASES", convert::TERRAIN_CASES.to_vec())?;
     m.add(

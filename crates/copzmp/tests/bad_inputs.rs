@@ -26,6 +26,7 @@ use copzmp::analysis::sources::{AnalysisError, Recording};
 use copzmp::io::c3d::{C3d, PlateOptions};
 use copzmp::io::mcap::{read_motion, read_topics, MotionTopics, TimeSource, TopicRequest, Want};
 use copzmp::io::motion::Motion;
+use copzmp::io::opensim::{OpenSimAxes, StorageTable};
 use copzmp::io::segments::read_segment_model;
 use copzmp::io::table::Table;
 use copzmp::io::trial::Trial;
@@ -150,6 +151,19 @@ fn run(parser: &str, path: &Path) -> Result<Result<String, (String, String)>, St
                 }
             }
         }
+        "c3d_events" => {
+            let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            match C3d::from_bytes(&bytes).and_then(|c| c.lab_events(&bytes)) {
+                Err(x) => Ok(Err(e(x))),
+                Ok(_) => ok("C3D and its lab events"),
+            }
+        }
+        "opensim" => match StorageTable::read(path)
+            .and_then(|t| t.ground_reaction("", OpenSimAxes::YUp).map(|_| ()))
+        {
+            Err(x) => Ok(Err(e(x))),
+            Ok(()) => ok("OpenSim table and its ground reaction"),
+        },
         "urdf" => match Model::from_urdf_file(path) {
             Err(x) => Ok(Err(e(x))),
             Ok(_) => ok("model"),
@@ -371,7 +385,7 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                     .unwrap_or("");
                 // A C3D error names the byte offset or parameter; a recording error names the data file
                 // it is about (the `contains` substring), which is not the trial file.
-                if !["c3d", "c3d_warning", "recording"].contains(&case.parser.as_str())
+                if !["c3d", "c3d_warning", "c3d_events", "recording"].contains(&case.parser.as_str())
                     && !message.contains(file_name)
                 {
                     failures.push(format!(

@@ -15,14 +15,19 @@
 //!   Savitzky–Golay), angular velocity of quaternion series.
 //! - [`resample`]: irregular signals onto one timeline (linear, slerp), with a status for gaps
 //!   and instants outside a signal's span.
+//! - [`lowpass`]: zero-lag Butterworth low-pass (forward–backward, Winter's cut-off correction).
+//! - [`gait_events`]: foot strike and foot off from a contact's normal force (hysteresis,
+//!   minimum durations, unzeroed offsets).
 //! - [`segments`]: whole-body quantities of a segment model (`SegmentModel::centroidal`).
 //! - [`zmp_series`]: the model ZMP over a whole motion (its CSV writer is `crate::io::zmp_csv`).
 
 pub mod centroidal;
 pub mod com;
 pub mod differentiate;
+pub mod gait_events;
 pub mod kinematics;
 pub mod resample;
+pub mod lowpass;
 pub mod rnea;
 pub mod segments;
 pub mod zmp_series;

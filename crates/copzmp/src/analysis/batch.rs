@@ -231,7 +231,8 @@ pub fn analyze_recording(
         &recording.time,
         &names,
     )
-    .with_origin(recording.start_stamp_ns);
+    .with_origin(recording.start_stamp_ns)
+    .with_min_normal_force(trial.min_normal_force);
     summary.set_warnings(recording.warnings.clone());
     let footprints: Vec<Vec<[f64; 2]>> =
         trial.contacts.iter().map(|c| c.footprint.clone()).collect();
@@ -267,7 +268,12 @@ pub fn analyze_recording(
     let mut files = vec![csv_path, json];
 
     let t = Instant::now();
-    if let (Some(plot), Some(timeline)) = (&plot, &timeline) {
+    if let (Some(plot), Some(timeline)) = (&mut plot, &timeline) {
+        plot.events = summary
+            .events
+            .iter()
+            .map(|e| (e.time, e.event == "foot_strike"))
+            .collect();
         let plots = write_plots(out_dir, plot).map_err(|e| AnalysisError::Io {
             path: out_dir.to_path_buf(),
             error: std::io::Error::other(e.to_string()),

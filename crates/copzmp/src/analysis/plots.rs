@@ -82,6 +82,9 @@ pub struct PlotData {
     pub footprints: Vec<(usize, Vec<[f64; 3]>)>,
     /// Each contact's footprint polygon, sole frame, m (empty: none).
     footprint_shapes: Vec<Vec<[f64; 2]>>,
+    /// Gait events `(time s, foot strike?)`, marked on the time plots (from
+    /// [`crate::analysis::summary::Summary::events`], set before [`write_plots`]).
+    pub events: Vec<(f64, bool)>,
     last_loaded: Option<u64>,
     last_feet: Option<u64>,
 }
@@ -130,6 +133,7 @@ impl PlotData {
             zmp_areas: Vec::new(),
             footprints: Vec::new(),
             footprint_shapes: Vec::new(),
+            events: Vec::new(),
             last_loaded: None,
             last_feet: None,
         }
@@ -579,6 +583,28 @@ fn shade<DB: DrawingBackend>(
     Ok(())
 }
 
+/// Vertical marks at the gait events: foot strikes dark green, foot offs purple.
+fn event_marks<DB: DrawingBackend>(
+    chart: &mut ChartContext<
+        '_,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+    events: &[(f64, bool)],
+    y0: f64,
+    y1: f64,
+) -> DrawResult {
+    let strike = RGBColor(0, 110, 50);
+    let off = RGBColor(120, 40, 140);
+    chart
+        .draw_series(events.iter().map(|&(t, is_strike)| {
+            let c = if is_strike { strike } else { off };
+            PathElement::new(vec![(t, y0), (t, y1)], c.stroke_width(1))
+        }))
+        .map_err(err)?;
+    Ok(())
+}
+
 fn time_range(d: &PlotData) -> (f64, f64) {
     let t0 = d.spans.first().map_or(0.0, |s| s.0);
     let t1 = d.spans.last().map_or(1.0, |s| s.1);
@@ -619,7 +645,10 @@ fn components<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -
             .map(|p| 1000.0 * p[axis]);
         let (y0, y1) = padded(range(values).unwrap_or((-500.0, 500.0)), 20.0);
         let mut chart = ChartBuilder::on(area)
-            .caption(format!("{name} against time"), (FAMILY, 15))
+            .caption(
+                format!("{name} against time (shaded: double support orange, flight blue; lines: foot strike green, foot off purple)"),
+                (FAMILY, 16),
+            )
             .margin(10)
             .x_label_area_size(40)
             .y_label_area_size(65)
@@ -636,6 +665,7 @@ fn components<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -
             .draw()
             .map_err(err)?;
         shade(&mut chart, &d.spans, y0, y1)?;
+        event_marks(&mut chart, &d.events, y0, y1)?;
         for (values, color, width, _) in lines {
             for run in runs(&d.time, values) {
                 chart

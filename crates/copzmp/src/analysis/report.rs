@@ -209,6 +209,7 @@ pub fn html(summary: &Summary, dir: &Path, timeline: Option<&Timeline>) -> Strin
         );
     }
     h.push_str("</table>\n");
+    h.push_str(&events_table(summary));
     if timeline.is_some() {
         h.push_str(
             "<section id=\"explorer\">\n<h2>Explore the trial</h2>\n\
@@ -265,6 +266,34 @@ pub fn html(summary: &Summary, dir: &Path, timeline: Option<&Timeline>) -> Strin
         );
     }
     h.push_str("</body>\n</html>\n");
+    h
+}
+
+/// The gait events of the contacts as an HTML table (empty without events).
+///
+/// ```
+/// use copzmp::analysis::report::events_table;
+/// use copzmp::analysis::summary::SummaryBuilder;
+/// assert_eq!(events_table(&SummaryBuilder::new("t", "", "t.toml", &[0.0], &[]).finish()), "");
+/// ```
+pub fn events_table(summary: &Summary) -> String {
+    if summary.events.is_empty() {
+        return String::new();
+    }
+    let mut h = String::from(
+        "<h2>Gait events</h2>\n<table>\n<tr><th>time (s)</th><th>contact</th><th>event</th><th>normal force (N)</th></tr>\n",
+    );
+    for e in &summary.events {
+        let _ = writeln!(
+            h,
+            "<tr><td>{:.4}</td><td>{}</td><td>{}</td><td>{:.1}</td></tr>",
+            e.time,
+            escape(&e.contact),
+            e.event.replace('_', " "),
+            e.normal_force
+        );
+    }
+    h.push_str("</table>\n");
     h
 }
 

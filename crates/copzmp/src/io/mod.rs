@@ -4,10 +4,12 @@
 pub mod atomic;
 pub mod c3d;
 pub mod cdr;
+pub mod lowpass;
 pub mod mcap;
 pub mod mesh;
 pub mod mjcf;
 pub mod motion;
+pub mod opensim;
 pub mod robot;
 pub mod segments;
 pub mod stance;

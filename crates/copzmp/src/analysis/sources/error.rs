@@ -91,6 +91,9 @@ pub enum AnalysisError {
     /// A ROS 2 bag (motion or F/T topics) could not be read or resampled.
     #[error(transparent)]
     Mcap(#[from] crate::io::mcap::McapReadError),
+    /// An OpenSim `.mot` / `.sto` file cannot be read or lacks the columns.
+    #[error(transparent)]
+    OpenSim(#[from] crate::io::opensim::StorageError),
     /// A C3D file could not be read or has no usable force plates.
     #[error("{file}: {error}")]
     C3d {

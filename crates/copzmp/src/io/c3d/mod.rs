@@ -21,6 +21,8 @@
 
 mod bytes;
 mod error;
+mod events;
+mod lowpass;
 mod layout;
 mod parameters;
 mod plates;
@@ -28,6 +30,8 @@ mod warning;
 
 pub use bytes::{dec_f32, Processor};
 pub use error::C3dError;
+pub use events::{write_events_csv, C3dEvent, EventSource, PlateEvents, LAB_MATCH_WINDOW};
+pub use lowpass::AnalogFilterError;
 pub use parameters::{Group, Parameter, ParameterValue, Parameters};
 pub use plates::{
     length_unit_of, write_plate_csv, C3dPlate, ForcePlateSeries, LengthUnit, PlateOptions,
