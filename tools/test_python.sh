@@ -13,7 +13,8 @@ PYTHON=${PYTHON:-python3}
 VENV=$ROOT/target/pyvenv
 # Versions verified together (CPython 3.11, Linux x86_64) when this script was written.
 PINS=(maturin==1.16.0 numpy==2.4.6 pytest==9.2.0 pandas==3.1.2 pyarrow==26.0.1
-      dask==2026.11.0 distributed==2026.11.0)
+      dask==2026.11.0 distributed==2026.11.0
+      mcap==1.6.0 mcap-ros2-support==0.6.0)  # the independent decoder test_mcap.py compares with
 
 if [ ! -x "$VENV/bin/python" ]; then
     "$PYTHON" -m venv "$VENV"

@@ -51,6 +51,7 @@ __all__ = [
     "zmp_support_margin",
     "Model",
     "read_c3d_plates",
+    "read_mcap",
     "analyze",
     "write_parquet",
     "read_parquet",
@@ -370,6 +371,24 @@ def read_c3d_plates(
     """Force plates of a C3D file (lab frame, SI): per analog sample and plate the force, the
     moment about the surface centre, the CoP (eq. 13), and the combined CoP or pseudo-CoP-ZMP."""
     return _copzmp.read_c3d_plates(_os.fspath(path), float(threshold), bool(zero_baseline))
+
+
+def read_mcap(path, topics, frames: Optional[Dict[str, str]] = None, log_time: bool = False) -> Dict[str, Any]:
+    """The topics of a ROS 2 bag (MCAP, CDR; no ROS installation) as numpy columns, each topic
+    sorted by stamp: ``{"start_ns": int, topic: {"stamp_ns", "time", "frame_id", ...}}`` with
+    ``time`` in s from ``start_ns`` (the earliest first stamp of the topics read). Per type:
+    JointState ``name``, ``position`` and ``velocity`` ``(N, J)`` (NaN where a message lacks a
+    joint); PoseStamped / Odometry / TransformStamped / TFMessage ``position (N, 3)``,
+    ``orientation (N, 4)`` as ``w, x, y, z``, ``child_frame_id``, Odometry ``twist (N, 6)`` in
+    the parent frame's axes; WrenchStamped ``force``, ``torque (N, 3)``; Imu ``orientation``,
+    ``angular_velocity``, ``linear_acceleration``. A ``/tf`` topic needs its child frame in
+    ``frames`` (``{"/tf": "pelvis"}``). ``log_time=True`` uses the MCAP log time instead of
+    ``header.stamp``. Errors (``CopzmpFileError``) name the file, the topic and the message."""
+    if isinstance(topics, str):
+        topics = [topics]
+    return _copzmp.read_mcap(_os.fspath(path), [str(t) for t in topics],
+                             None if frames is None else {str(k): str(v) for k, v in frames.items()},
+                             bool(log_time))
 
 
 def analyze(trial_path, dataframe: Optional[bool] = None, zmp_area: bool = True) -> Tuple[Any, Dict[str, Any]]:

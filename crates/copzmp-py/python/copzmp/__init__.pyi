@@ -145,6 +145,9 @@ def read_c3d_plates(path: PathLike, threshold: float = ..., zero_baseline: bool 
     """C3D force plates, lab frame, SI: force, moment, CoP (eq. 13) per plate and sample, and the
     combined CoP or pseudo-CoP-ZMP."""
 
+def read_mcap(path: PathLike, topics: Union[Sequence[str], str], frames: Optional[Dict[str, str]] = ..., log_time: bool = ...) -> Dict[str, Any]:
+    """Topics of a ROS 2 bag (MCAP) as numpy columns, sorted by stamp."""
+
 def analyze(trial_path: PathLike, dataframe: Optional[bool] = ..., zmp_area: bool = ...) -> Tuple[Any, Dict[str, Any]]:
     """A trial's time series (the columns of timeseries.csv) and summary."""
 
