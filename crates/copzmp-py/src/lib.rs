@@ -10,7 +10,7 @@
 //!   to Python) set and its numbers NaN: the status says why, the numbers are never read without it.
 //!
 //! One file per area of the library, as Pinocchio's bindings mirror its modules: `balance`,
-//! `support`, `model`, `c3d`, `analysis`, `gait`; `convert` holds what they share.
+//! `support`, `model`, `c3d`, `analysis`, `gait`, `mcap`; `convert` holds what they share.
 #![forbid(unsafe_code)]
 
 mod analysis;
@@ -18,6 +18,7 @@ mod balance;
 mod c3d;
 mod convert;
 mod gait;
+mod mcap;
 mod model;
 mod support;
 
@@ -32,6 +33,7 @@ fn _copzmp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     c3d::register(m)?;
     analysis::register(m)?;
     gait::register(m)?;
+    mcap::register(m)?;
     m.add("STATUS_CODES", convert::STATUS_CODES.to_vec())?;
     m.add("TERRAIN_CASES", convert::TERRAIN_CASES.to_vec())?;
     m.add(

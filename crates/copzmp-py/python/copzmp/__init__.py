@@ -54,6 +54,7 @@ __all__ = [
     "lowpass",
     "detect_events",
     "write_mot",
+    "read_mcap",
     "analyze",
     "write_parquet",
     "read_parquet",
@@ -470,6 +471,24 @@ def write_mot(
     _copzmp.write_mot_file(
         _os.fspath(path), c(_np.asarray(time, dtype=_np.float64)), c(f), c(p), c(m), names, bool(opensim_axes)
     )
+
+
+def read_mcap(path, topics, frames: Optional[Dict[str, str]] = None, log_time: bool = False) -> Dict[str, Any]:
+    """The topics of a ROS 2 bag (MCAP, CDR; no ROS installation) as numpy columns, each topic
+    sorted by stamp: ``{"start_ns": int, topic: {"stamp_ns", "time", "frame_id", ...}}`` with
+    ``time`` in s from ``start_ns`` (the earliest first stamp of the topics read). Per type:
+    JointState ``name``, ``position`` and ``velocity`` ``(N, J)`` (NaN where a message lacks a
+    joint); PoseStamped / Odometry / TransformStamped / TFMessage ``position (N, 3)``,
+    ``orientation (N, 4)`` as ``w, x, y, z``, ``child_frame_id``, Odometry ``twist (N, 6)`` in
+    the parent frame's axes; WrenchStamped ``force``, ``torque (N, 3)``; Imu ``orientation``,
+    ``angular_velocity``, ``linear_acceleration``. A ``/tf`` topic needs its child frame in
+    ``frames`` (``{"/tf": "pelvis"}``). ``log_time=True`` uses the MCAP log time instead of
+    ``header.stamp``. Errors (``CopzmpFileError``) name the file, the topic and the message."""
+    if isinstance(topics, str):
+        topics = [topics]
+    return _copzmp.read_mcap(_os.fspath(path), [str(t) for t in topics],
+                             None if frames is None else {str(k): str(v) for k, v in frames.items()},
+                             bool(log_time))
 
 
 def analyze(trial_path, dataframe: Optional[bool] = None, zmp_area: bool = True) -> Tuple[Any, Dict[str, Any]]:
