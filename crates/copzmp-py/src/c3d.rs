@@ -3,8 +3,8 @@
 use crate::convert::*;
 use copzmp::io::c3d::{length_unit_of, C3d, LengthUnit, PlateOptions, PlateSign};
 use copzmp::spatial::Point3;
-use pyo3::exceptions::PyValueError;
 use numpy::{IntoPyArray, PyArrayMethods};
+use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -35,7 +35,9 @@ pub(crate) fn read_c3d_plates<'py>(
     let length_unit = match length_unit {
         None => LengthUnit::Auto,
         Some(u) => LengthUnit::Fixed(length_unit_of(u).ok_or_else(|| {
-            PyValueError::new_err(format!("length_unit: `{u}`: expected mm, cm, dm, m, in or ft"))
+            PyValueError::new_err(format!(
+                "length_unit: `{u}`: expected mm, cm, dm, m, in or ft"
+            ))
         })?),
     };
     let options = PlateOptions {

@@ -41,11 +41,13 @@ fn read_mcap<'py>(
                 bag::WRENCH_STAMPED => Want::Wrench,
                 bag::IMU => Want::Imu,
                 // A missing topic or an unknown type is reported by read_topics, naming it.
-                bag::POSE_STAMPED | bag::ODOMETRY | bag::TRANSFORM_STAMPED | bag::TF_MESSAGE | _ => {
-                    Want::Pose {
-                        child_frame: frames.get(t).cloned(),
-                    }
-                }
+                bag::POSE_STAMPED
+                | bag::ODOMETRY
+                | bag::TRANSFORM_STAMPED
+                | bag::TF_MESSAGE
+                | _ => Want::Pose {
+                    child_frame: frames.get(t).cloned(),
+                },
             };
             requests.push(TopicRequest::new(t, want));
         }
@@ -110,7 +112,10 @@ fn read_mcap<'py>(
                 d.set_item("frame_id", m.frame_id)?;
                 d.set_item("orientation", rows(m.orientations.concat(), 4)?)?;
                 d.set_item("angular_velocity", rows(m.angular_velocities.concat(), 3)?)?;
-                d.set_item("linear_acceleration", rows(m.linear_accelerations.concat(), 3)?)?;
+                d.set_item(
+                    "linear_acceleration",
+                    rows(m.linear_accelerations.concat(), 3)?,
+                )?;
             }
             _ => {}
         }

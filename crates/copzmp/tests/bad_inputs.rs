@@ -385,7 +385,8 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                     .unwrap_or("");
                 // A C3D error names the byte offset or parameter; a recording error names the data file
                 // it is about (the `contains` substring), which is not the trial file.
-                if !["c3d", "c3d_warning", "c3d_events", "recording"].contains(&case.parser.as_str())
+                if !["c3d", "c3d_warning", "c3d_events", "recording"]
+                    .contains(&case.parser.as_str())
                     && !message.contains(file_name)
                 {
                     failures.push(format!(

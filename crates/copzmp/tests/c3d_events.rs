@@ -107,7 +107,11 @@ fn every_sample_gives_alternating_events_and_lowpass_keeps_them() {
         let mut file = C3d::read(dir.join(name)).unwrap();
         let raw = detected(&file);
         // Per plate, strike and off alternate.
-        let plates = file.force_plates().unwrap().len();
+        let plates = file
+            .force_plates(&PlateOptions::default())
+            .unwrap()
+            .plates
+            .len();
         for p in 1..=plates {
             let kinds: Vec<GaitEventKind> = raw
                 .iter()

@@ -57,7 +57,7 @@ fn mjcf_trial_model_zmp_is_mujocos_cop() {
     let trial = Trial::from_str(&dir.join("t.toml"), &text).unwrap();
     assert!(matches!(trial.body, Some(BodySpec::Mjcf { .. })));
     let rec = Recording::load(&trial).unwrap();
-    let pipeline = Pipeline::new(rec.contact_planes.clone(), trial.min_normal_force);
+    let pipeline = Pipeline::new(rec.contact_planes.clone(), trial.min_normal_force).unwrap();
     let mut n = 0;
     pipeline
         .run::<()>(&rec, |s, _, _| {

@@ -68,14 +68,14 @@ pub struct ContactSummary {
 }
 
 /// A gait event of one contact (`algorithms::gait_events` on its normal force).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ContactEvent {
     /// Instant, s.
     pub time: f64,
     /// Contact name.
     pub contact: String,
     /// `foot_strike` or `foot_off`.
-    pub event: &'static str,
+    pub event: String,
     /// Normal force at the event's first sample, N.
     pub normal_force: f64,
 }
@@ -104,7 +104,7 @@ pub fn contact_event_options(
 
 /// A warning of an input file the trial read (e.g. a C3D file read on despite a defect:
 /// `io::c3d::C3dWarning`, docs/formats.md "C3D: tolerant and strict rules").
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct InputWarning {
     /// The file.
     pub file: String,
@@ -171,12 +171,14 @@ pub struct Summary {
     pub start_stamp_ns: Option<i64>,
     /// Warnings of the input files (what their readers read on despite: a C3D defect, joint
     /// names of a bag that the model lacks), in reading order; absent when there is none.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub warnings: Vec<InputWarning>,
     /// The unit of each number above, by field name (`time`: every `time`, `start_time` and
     /// `duration`; all SI). The CLI summary and the report convert for reading (mm, degrees).
+    #[serde(default)]
     pub units: BTreeMap<String, String>,
     /// Gait events of every contact, in time order ([`contact_event_options`]).
+    #[serde(default)]
     pub events: Vec<ContactEvent>,
 }
 
@@ -449,7 +451,7 @@ impl SummaryBuilder {
                 events.extend(d.events.iter().map(|e| ContactEvent {
                     time: e.time,
                     contact: name.clone(),
-                    event: e.kind.code(),
+                    event: e.kind.code().to_owned(),
                     normal_force: e.normal_force,
                 }));
             }

@@ -117,11 +117,17 @@ impl ExternalLoads {
     /// }
     /// ```
     pub fn from_plates(series: &super::c3d::ForcePlateSeries, axes: OpenSimAxes) -> Self {
-        let np = series.plates.len();
-        let mut samples = Vec::with_capacity(series.len() * np);
+        // Only the plates that can be computed (an unusable plate has no samples; its status is
+        // in the series' warnings): prefixes keep the plate numbers.
+        let usable: Vec<usize> = (0..series.plates.len())
+            .filter(|&p| series.plates[p].plate.is_ok())
+            .collect();
+        let mut samples = Vec::with_capacity(series.len() * usable.len());
         for k in 0..series.len() {
-            for p in 0..np {
-                let s = series.sample(k, p);
+            for &p in &usable {
+                let Some(s) = series.sample(k, p) else {
+                    continue; // unreachable: `usable` holds computable plates only
+                };
                 let lab = match &s.cop {
                     Ok(c) => GroundReaction {
                         force: s.wrench.force,
@@ -143,7 +149,7 @@ impl ExternalLoads {
         }
         Self {
             time: (0..series.len()).map(|k| series.time(k)).collect(),
-            prefixes: (1..=np).map(|p| format!("{p}_")).collect(),
+            prefixes: usable.iter().map(|p| format!("{}_", p + 1)).collect(),
             samples,
             axes,
         }

@@ -420,6 +420,7 @@ impl Trial {
             Some(BodySpec::Urdf { urdf, motion, .. }) => {
                 files.extend([urdf.clone(), motion.clone()])
             }
+            Some(BodySpec::Mjcf { mjcf, motion }) => files.extend([mjcf.clone(), motion.clone()]),
             Some(BodySpec::Segments { segments, motion }) => {
                 files.extend([segments.clone(), motion.clone()])
             }

@@ -7,8 +7,8 @@
 use std::path::{Path, PathBuf};
 
 use super::{AnalysisError, LoadContext};
-use crate::analysis::summary::InputWarning;
 use crate::algorithms::differentiate::Scheme;
+use crate::analysis::summary::InputWarning;
 use crate::io::mcap::{
     read_topics, require_covered, wrench_table, Bag, GapLimit, McapReadError, MotionTopics, Series,
     TimeSource, TopicRequest, Want,
@@ -136,11 +136,12 @@ pub(crate) fn load(cx: &mut LoadContext<'_>) -> Result<(), AnalysisError> {
         warnings.push((file.as_path(), other.warnings));
     }
     for (file, list) in warnings {
-        cx.warnings.extend(list.into_iter().map(|message| InputWarning {
-            file: file.display().to_string(),
-            code: "ros2_bag".to_owned(),
-            message,
-        }));
+        cx.warnings
+            .extend(list.into_iter().map(|message| InputWarning {
+                file: file.display().to_string(),
+                code: "ros2_bag".to_owned(),
+                message,
+            }));
     }
     cx.bag = Some(read);
     Ok(())

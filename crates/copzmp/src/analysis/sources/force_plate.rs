@@ -48,7 +48,7 @@ impl ForcePlate {
             let status = series.plates[plate].plate.clone().err();
             return Err(AnalysisError::C3d {
                 file: file.display().to_string(),
-                source: C3dError::NoUsablePlate {
+                error: C3dError::NoUsablePlate {
                     reasons: format!(
                         "force plate {} (`contact[{i}].sensor.plate`): {}",
                         plate + 1,

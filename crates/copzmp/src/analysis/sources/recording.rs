@@ -1,12 +1,12 @@
 //! [`Recording`]: a trial's sources loaded, on one time base, and the per-sample
 //! [`Workspace`] they fill.
 
-use crate::analysis::summary::InputWarning;
 use super::{
     body_source, contact_source, AnalysisError, BodySource, BodyWorkspace, ContactFrames,
     ContactSource, LoadContext, SampleInputs,
 };
 use crate::algorithms::kinematics::forward_kinematics;
+use crate::analysis::summary::InputWarning;
 use crate::analysis::Status;
 use crate::contact::ft_sensor::FootMotion;
 use crate::io::table::Table;

@@ -273,8 +273,8 @@ impl super::ForcePlateSeries {
     pub fn normal_force(&self, p: usize) -> Vec<f64> {
         (0..self.len())
             .map(|k| {
-                let s = self.sample(k, p);
-                s.wrench.force.dot(&s.surface.normal)
+                self.sample(k, p)
+                    .map_or(f64::NAN, |s| s.wrench.force.dot(&s.surface.normal))
             })
             .collect()
     }
@@ -295,6 +295,7 @@ impl super::ForcePlateSeries {
     ) -> Result<Vec<PlateEvents>, crate::algorithms::gait_events::EventError> {
         let times: Vec<f64> = (0..self.len()).map(|k| self.time(k)).collect();
         (0..self.plates.len())
+            .filter(|&p| self.plates[p].plate.is_ok())
             .map(|p| {
                 let f = self.normal_force(p);
                 Ok(PlateEvents {

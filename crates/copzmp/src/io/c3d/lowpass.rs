@@ -92,7 +92,8 @@ impl C3d {
         let filter = ZeroLagLowPass::new(order, cutoff_hz, rate)
             .map_err(|source| AnalogFilterError::Design { rate, source })?;
         let mut channels: Vec<usize> = self
-            .force_plates()?
+            .force_plates(&super::PlateOptions::default())?
+            .plates
             .iter()
             .flat_map(|p| p.channels.iter().copied())
             .collect();

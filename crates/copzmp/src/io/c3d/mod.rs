@@ -22,8 +22,8 @@
 mod bytes;
 mod error;
 mod events;
-mod lowpass;
 mod layout;
+mod lowpass;
 mod parameters;
 mod plates;
 mod warning;
