@@ -17,12 +17,14 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 #[command(after_help = "Examples:\n  \
     copzmp analyze                         # the bundled example trial examples/flat.toml into ./copzmp-out/\n  \
     copzmp analyze examples/stair.toml -o out/stair\n  \
-    copzmp analyze examples/               # every *.toml of a folder, in parallel: out/<trial>/ each + summaries.csv\n\n\
+    copzmp analyze examples/               # every *.toml of a folder, in parallel: out/<trial>/ each + summaries.csv\n  \
+    copzmp analyze walk.c3d                # a C3D file alone: its force plates (a sidecar walk.toml beside it may name the feet)\n\n\
 Writes timeseries.csv (one row per sample, a status column per quantity), summary.json,\n\
 top_view/components/residual as .svg and .png, and report.html (self-contained).\n\
 Exit code 2 on bad input; the message names the file and the line, column or key.")]
 pub struct Args {
-    /// Trial files (TOML) or folders of them; none: the bundled example `examples/flat.toml`.
+    /// Trial files (TOML), C3D files (each a plates-only trial, with the same-stem `.toml` beside
+    /// it as sidecar) or folders of them; none: the bundled example `examples/flat.toml`.
     pub trials: Vec<PathBuf>,
     /// Output folder (several trials: one subfolder per trial plus summaries.csv).
     #[arg(short, long, default_value = "copzmp-out")]
@@ -84,7 +86,10 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     };
     let trials = expand_inputs(&inputs).context("finding the trial files")?;
     if trials.is_empty() {
-        anyhow::bail!("no trial file (*.toml) in {}", inputs[0].display());
+        anyhow::bail!(
+            "no trial file (*.toml, or *.c3d) in {}",
+            inputs[0].display()
+        );
     }
     let single = trials.len() == 1 && !inputs.iter().any(|p| p.is_dir());
     // One run per output folder at a time: a second run fails here, naming the first.

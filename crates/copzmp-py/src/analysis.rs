@@ -49,7 +49,8 @@ pub(crate) fn analyze_trial<'py>(
             &names,
         )
         .with_origin(recording.start_stamp_ns)
-        .with_min_normal_force(spec.min_normal_force);
+        .with_event_options(recording.event_options())
+        .with_body_mass(spec.body_mass);
         summary.set_warnings(recording.warnings.clone());
         let header = copzmp::analysis::output::header(&names);
         let col_names: Vec<String> = header.split(',').map(str::to_owned).collect();

@@ -232,7 +232,8 @@ pub fn analyze_recording(
         &names,
     )
     .with_origin(recording.start_stamp_ns)
-    .with_min_normal_force(trial.min_normal_force);
+    .with_event_options(recording.event_options())
+    .with_body_mass(trial.body_mass);
     summary.set_warnings(recording.warnings.clone());
     let footprints: Vec<Vec<[f64; 2]>> =
         trial.contacts.iter().map(|c| c.footprint.clone()).collect();
@@ -298,8 +299,11 @@ pub fn analyze_recording(
     })
 }
 
-/// The trial files named by `inputs`: files as given, folders expanded to their `*.toml` files
-/// (sorted, not recursive). Errors name the path.
+/// The trial files named by `inputs`: files as given, folders expanded (sorted, not recursive)
+/// to their trial files — every `*.toml` except the sidecars of C3D files
+/// ([`crate::io::trial::classify_toml`]) — and their C3D files (`*.c3d`, any case; each a
+/// plates-only trial, [`Trial::from_c3d`]) except a C3D whose same-stem `.toml` is a trial
+/// file of its own (that trial reads it). Errors name the path.
 ///
 /// ```
 /// let dir = std::env::temp_dir().join(format!("copzmp-doc-expand-{}", std::process::id()));
@@ -307,11 +311,14 @@ pub fn analyze_recording(
 /// std::fs::write(dir.join("b.toml"), "").unwrap();
 /// std::fs::write(dir.join("a.toml"), "").unwrap();
 /// std::fs::write(dir.join("notes.txt"), "").unwrap();
+/// std::fs::write(dir.join("walk.c3d"), "").unwrap();
+/// std::fs::write(dir.join("walk.toml"), "[feet]\nleft = 1\n").unwrap(); // walk.c3d's sidecar
 /// let trials = copzmp::analysis::batch::expand_inputs(&[dir.clone()]).unwrap();
-/// assert_eq!(trials, vec![dir.join("a.toml"), dir.join("b.toml")]);
+/// assert_eq!(trials, vec![dir.join("a.toml"), dir.join("b.toml"), dir.join("walk.c3d")]);
 /// # std::fs::remove_dir_all(&dir).unwrap();
 /// ```
 pub fn expand_inputs(inputs: &[PathBuf]) -> Result<Vec<PathBuf>, AnalysisError> {
+    use crate::io::trial::{c3d_has_own_trial, classify_toml, is_c3d_path, TomlRole};
     let mut out = Vec::new();
     for input in inputs {
         let meta = std::fs::metadata(input).map_err(|error| AnalysisError::Io {
@@ -325,7 +332,14 @@ pub fn expand_inputs(inputs: &[PathBuf]) -> Result<Vec<PathBuf>, AnalysisError> 
                     error,
                 })?
                 .filter_map(|e| e.ok().map(|e| e.path()))
-                .filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "toml"))
+                .filter(|p| p.is_file())
+                .filter(|p| {
+                    if p.extension().is_some_and(|e| e == "toml") {
+                        classify_toml(p) == TomlRole::Trial
+                    } else {
+                        is_c3d_path(p) && !c3d_has_own_trial(p)
+                    }
+                })
                 .collect();
             found.sort();
             out.extend(found);

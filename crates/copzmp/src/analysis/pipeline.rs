@@ -27,6 +27,10 @@ pub struct ContactResult {
     pub normal_force: Result<f64, Status>,
     /// Eq. (13): the contact's own CoP on its surface, m, world.
     pub cop: Result<Point3, Status>,
+    /// The free moment: the contact moment about the CoP along the surface normal, `n·M_C`,
+    /// N·m (eq. 7: at the CoP the moment is normal to the surface; a force plate's `Tz`);
+    /// undefined when the CoP is.
+    pub free_moment: Result<f64, Status>,
     /// Whether the contact is loaded (its CoP is defined).
     pub loaded: bool,
 }
@@ -36,6 +40,7 @@ impl ContactResult {
     pub const EMPTY: ContactResult = ContactResult {
         normal_force: Err(Status::MissingData),
         cop: Err(Status::MissingData),
+        free_moment: Err(Status::MissingData),
         loaded: false,
     };
 }
@@ -339,6 +344,7 @@ impl Pipeline {
                 return ContactResult {
                     normal_force: Err(*s),
                     cop: Err(*s),
+                    free_moment: Err(*s),
                     loaded: false,
                 }
             }
@@ -349,6 +355,7 @@ impl Pipeline {
             Ok(c) => ContactResult {
                 normal_force: Ok(normal_force),
                 cop: Ok(c.point),
+                free_moment: Ok(c.free_moment),
                 loaded: true,
             },
             Err(e) => ContactResult {
@@ -358,6 +365,7 @@ impl Pipeline {
                     Err(Status::NonFinite)
                 },
                 cop: Err(e.into()),
+                free_moment: Err(e.into()),
                 loaded: false,
             },
         }

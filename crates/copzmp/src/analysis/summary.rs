@@ -180,10 +180,14 @@ pub struct Summary {
     /// Gait events of every contact, in time order ([`contact_event_options`]).
     #[serde(default)]
     pub events: Vec<ContactEvent>,
+    /// Body mass, kg, when the trial gives one (a C3D trial: its sidecar's `[body] mass` or the
+    /// file's `PROCESSING:Bodymass`); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub body_mass: Option<f64>,
 }
 
 /// The units of [`Summary`]'s numbers, as written in its `units` table.
-pub const SUMMARY_UNITS: [(&str, &str); 12] = [
+pub const SUMMARY_UNITS: [(&str, &str); 13] = [
     ("time", "s"),
     ("sample_rate", "Hz"),
     ("seconds", "s"),
@@ -196,6 +200,7 @@ pub const SUMMARY_UNITS: [(&str, &str); 12] = [
     ("min_zmp_area_margin", "m"),
     ("max_normal_force", "N"),
     ("samples", "count"),
+    ("body_mass", "kg"),
 ];
 
 #[derive(Default, Clone, Copy)]
@@ -264,6 +269,7 @@ pub struct SummaryBuilder {
     trial_file: String,
     start_stamp_ns: Option<i64>,
     warnings: Vec<InputWarning>,
+    body_mass: Option<f64>,
 }
 
 fn status_index(s: Status) -> usize {
@@ -306,7 +312,37 @@ impl SummaryBuilder {
             trial_file: trial_file.to_owned(),
             start_stamp_ns: None,
             warnings: Vec::new(),
+            body_mass: None,
         }
+    }
+
+    /// Events are detected with `options` instead (e.g. the gait-lab defaults for a trial of
+    /// force plates only: [`crate::analysis::sources::Recording::event_options`]).
+    ///
+    /// ```
+    /// use copzmp::algorithms::gait_events::EventOptions;
+    /// use copzmp::analysis::summary::SummaryBuilder;
+    /// let b = SummaryBuilder::new("t", "", "t.c3d", &[0.0], &[]).with_event_options(EventOptions::default());
+    /// assert!(b.finish().events.is_empty());
+    /// ```
+    pub fn with_event_options(
+        mut self,
+        options: crate::algorithms::gait_events::EventOptions,
+    ) -> Self {
+        self.event_options = options;
+        self
+    }
+
+    /// Records the body mass, kg (see [`Summary::body_mass`]).
+    ///
+    /// ```
+    /// use copzmp::analysis::summary::SummaryBuilder;
+    /// let b = SummaryBuilder::new("t", "", "t.c3d", &[0.0], &[]).with_body_mass(Some(70.0));
+    /// assert_eq!(b.finish().body_mass, Some(70.0));
+    /// ```
+    pub fn with_body_mass(mut self, body_mass: Option<f64>) -> Self {
+        self.body_mass = body_mass;
+        self
     }
 
     /// Records the warnings of the input files (see [`Summary::warnings`]).
@@ -516,6 +552,7 @@ impl SummaryBuilder {
                 .map(|(k, u)| ((*k).to_owned(), (*u).to_owned()))
                 .collect(),
             events,
+            body_mass: self.body_mass,
         }
     }
 
@@ -635,6 +672,27 @@ impl Summary {
                 "  minimum ZMP support-area margin: {} at t = {}",
                 mm(m.min),
                 seconds(m.time)
+            );
+        }
+        if let Some(m) = self.body_mass {
+            let weight = m * crate::balance::STANDARD_GRAVITY.norm();
+            let per: Vec<String> = self
+                .contacts
+                .iter()
+                .filter_map(|c| {
+                    c.max_normal_force
+                        .map(|f| format!("{} {:.2} BW", c.name, f / weight))
+                })
+                .collect();
+            let _ = writeln!(
+                out,
+                "  body mass {} kg; peak normal force: {}",
+                super::readable::fixed(m, 1),
+                if per.is_empty() {
+                    "-".to_owned()
+                } else {
+                    per.join(", ")
+                }
             );
         }
         if !self.events.is_empty() {

@@ -576,6 +576,7 @@ mod tests {
         let contacts = [ContactResult {
             normal_force: Ok(300.0),
             cop: Ok(Point3::new(0.0, 0.1, 0.0)),
+            free_moment: Ok(0.0),
             loaded: true,
         }; 2];
         for i in 0..n {

@@ -245,6 +245,34 @@ impl ForcePlate {
         })
     }
 
+    /// The working surface as a sole frame and the plate's outline in it: `world_from_surface`
+    /// (origin at the surface centre, m; x along `c1 − c2`; z the surface normal, toward the
+    /// subject: the plate frame turned half a turn about its x axis) and the four corners in that
+    /// frame (x, y, m; their z is 0 up to the corners' flatness). A plates-only trial uses them as
+    /// the contact's footprint (C3D User Guide, `FORCE_PLATFORM:CORNERS`).
+    ///
+    /// ```
+    /// use copzmp::contact::force_plate::{ForcePlate, PlateKind};
+    /// use copzmp::spatial::{Point3, Vec3};
+    /// let corners = [Point3::new(464.0, 0.0, 0.0), Point3::new(0.0, 0.0, 0.0),
+    ///                Point3::new(0.0, 508.0, 0.0), Point3::new(464.0, 508.0, 0.0)];
+    /// let plate = ForcePlate::new(PlateKind::Type2, corners, Vec3::new(0.0, 0.0, -40.0), 1e-3).unwrap();
+    /// let (world_from_surface, outline) = plate.surface_outline();
+    /// assert!((world_from_surface * nalgebra::Vector3::z() - Vec3::z()).norm() < 1e-12);
+    /// let c0 = world_from_surface * Point3::new(outline[0][0], outline[0][1], 0.0);
+    /// assert!((c0 - Point3::new(0.464, 0.0, 0.0)).norm() < 1e-12);
+    /// ```
+    pub fn surface_outline(&self) -> (Pose, [[f64; 2]; 4]) {
+        let flip = Rotation::from_axis_angle(&Vec3::x_axis(), core::f64::consts::PI);
+        let world_from_surface = self.lab_from_plate * Pose::from_parts(Vec3::zeros().into(), flip);
+        let outline = self.corners.map(|c| {
+            let p = world_from_surface
+                .inverse_transform_point(&Point3::from(c.coords * self.length_unit));
+            [p.x, p.y]
+        });
+        (world_from_surface, outline)
+    }
+
     /// The plate with the type-3 COP correction polynomial `p` (`FORCE_PLATFORM:FPCOPPOLY`, file
     /// units). With the CoP `(x, y)` of the Kistler formulas (plate axes, relative to the surface
     /// centre) the corrected CoP is `(x − Δx, y − Δy)` with (Kistler, *Multicomponent force plate
@@ -424,6 +452,24 @@ impl Default for CoplanarTolerance {
             angle: 1.0_f64.to_radians(),
             distance: 0.005,
         }
+    }
+}
+
+impl CoplanarTolerance {
+    /// Whether planes `a` and `b` count as one: their normals within `angle` and `b`'s point
+    /// within `distance` of `a`.
+    ///
+    /// ```
+    /// use copzmp::contact::force_plate::CoplanarTolerance;
+    /// use copzmp::spatial::{Plane, Point3, Vec3};
+    /// let a = Plane::horizontal(0.0);
+    /// let b = Plane::new(Point3::new(0.5, 0.0, 0.002), Vec3::new(0.003, 0.0, 1.0)).unwrap();
+    /// assert!(CoplanarTolerance::default().holds(&a, &b));
+    /// assert!(!CoplanarTolerance::default().holds(&a, &Plane::horizontal(0.1)));
+    /// ```
+    pub fn holds(&self, a: &Plane, b: &Plane) -> bool {
+        a.normal.dot(&b.normal) >= self.angle.cos()
+            && a.signed_distance(&b.point).abs() <= self.distance
     }
 }
 

@@ -11,6 +11,13 @@ use serde::Deserialize;
 use crate::balance::{DEFAULT_MIN_NORMAL_FORCE, STANDARD_GRAVITY};
 use crate::spatial::{Plane, Point3, Vec3};
 
+mod sidecar;
+
+pub(crate) use sidecar::c3d_has_own_trial;
+pub use sidecar::{
+    classify_toml, is_c3d_path, sidecar_of, C3dSidecar, TomlRole, RESERVED_BODY_KEYS,
+};
+
 /// Most contacts a trial may declare (the per-sample loaded set is a 64-bit mask).
 pub const MAX_CONTACTS: usize = 64;
 /// Most surfaces a trial may declare: a long staircase has tens; this bounds the per-sample
@@ -64,6 +71,29 @@ pub enum TrialError {
         key: String,
         /// What is wrong.
         message: String,
+    },
+    /// The file is neither a trial file (TOML text) nor a C3D file.
+    #[error("{file}: neither a trial file (TOML text) nor a C3D file: {reason}")]
+    NotATrial {
+        /// The file.
+        file: String,
+        /// What was found.
+        reason: String,
+    },
+    /// A C3D file given as a trial could not be read (or its plates not described).
+    #[error("{file}: {error}")]
+    C3d {
+        /// The C3D file.
+        file: String,
+        /// The reader's error (in the message, so not repeated as a source).
+        error: crate::io::c3d::C3dError,
+    },
+    /// A C3D file given as a trial declares no force plate: nothing to analyse without a trial
+    /// file that names the body and contacts.
+    #[error("{file}: no force plate (FORCE_PLATFORM:USED is 0 or absent): a C3D file alone is analysed from its force plates; write a trial file for other data")]
+    NoPlates {
+        /// The C3D file.
+        file: String,
     },
 }
 
@@ -171,6 +201,9 @@ pub enum SensorSpec {
         /// Which way the file's plate forces point (`plate_sign = "auto" | "reaction" |
         /// "action"`, default auto: see `docs/formats.md`, "Plate sign").
         sign: crate::io::c3d::PlateSign,
+        /// The length unit of the plate geometry (`length_unit = "auto" | "mm" | "cm" | "m" |
+        /// "in" | "ft"`, default auto: `POINT:UNITS`, inferred when absent).
+        length_unit: crate::io::c3d::LengthUnit,
     },
     /// Load cells at known points of the sole (`contact::load_cells`): 1-axis cells, columns
     /// `<prefix>.f1 … .fN` (N, along the sole normal, the ground pushing on the foot), or 3-axis
@@ -278,6 +311,11 @@ pub struct Trial {
     /// The topics of a ROS 2 bag motion (`[motion] file = "run.mcap"`, `joint_states`,
     /// `base_pose`, …); `None` for a CSV motion.
     pub motion_bag: Option<BagMotion>,
+    /// Body mass, kg, when known: a C3D trial's sidecar `[body] mass`, else the file's
+    /// `PROCESSING:Bodymass`; `None` for a trial file (its body, if any, has its own masses).
+    pub body_mass: Option<f64>,
+    /// A C3D trial: the sidecar trial file read beside it ([`sidecar_of`]), if any.
+    pub sidecar: Option<PathBuf>,
 }
 
 /// `[motion]` keys of a ROS 2 bag motion (`docs/formats.md`, "ROS 2 bags").
@@ -316,7 +354,7 @@ struct RawTrial {
     contact: Vec<RawContact>,
 }
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 struct RawTrialSection {
     name: Option<String>,
@@ -376,7 +414,7 @@ struct RawContact {
     sensor: RawSensor,
 }
 
-#[derive(Deserialize)]
+#[derive(Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 struct RawSensor {
     kind: String,
@@ -395,6 +433,8 @@ struct RawSensor {
     cells: Option<toml::Value>,
     plate: Option<toml::Value>,
     plate_sign: Option<String>,
+    // `force_plate`: the length unit of the plate geometry.
+    length_unit: Option<String>,
     axes: Option<u8>,
 }
 
@@ -434,25 +474,32 @@ impl Trial {
                 }
             }
         }
+        files.extend(self.sidecar.clone());
         files
     }
 
-    /// Reads and checks a trial file.
+    /// Reads and checks a trial file, or makes the plates-only trial of a C3D file given where a
+    /// trial file would go ([`Trial::from_c3d`]): a file named `*.c3d` (any case), or a file
+    /// that is not UTF-8 text and whose header holds the C3D key. A file that is neither is
+    /// [`TrialError::NotATrial`].
+    ///
+    /// ```
+    /// let dir = std::env::temp_dir().join(format!("copzmp-doc-read-{}", std::process::id()));
+    /// std::fs::create_dir_all(&dir).unwrap();
+    /// let bin = dir.join("photo.toml");
+    /// std::fs::write(&bin, [0xffu8, 0xd8, 0xff, 0xe0]).unwrap();
+    /// let e = copzmp::io::trial::Trial::read(&bin).unwrap_err().to_string();
+    /// assert!(e.contains("photo.toml") && e.contains("neither a trial file"), "{e}");
+    /// # std::fs::remove_dir_all(&dir).unwrap();
+    /// ```
     pub fn read(path: &Path) -> Result<Self, TrialError> {
-        let file = path.display().to_string();
-        let io = |error| TrialError::Io {
-            file: file.clone(),
-            error,
-        };
-        let bytes = std::fs::metadata(path).map_err(io)?.len();
-        if bytes > MAX_TRIAL_FILE_BYTES {
-            return Err(TrialError::TooLarge {
-                file,
-                bytes,
-                max: MAX_TRIAL_FILE_BYTES,
-            });
+        if is_c3d_path(path) {
+            return Self::from_c3d(path);
         }
-        let text = std::fs::read_to_string(path).map_err(io)?;
+        let text = match sidecar::read_text(path)? {
+            sidecar::Text::Toml(text) => text,
+            sidecar::Text::C3d => return Self::from_c3d(path),
+        };
         Self::from_str(path, &text)
     }
 
@@ -476,20 +523,34 @@ impl Trial {
     #[allow(clippy::should_implement_trait)]
     pub fn from_str(path: &Path, text: &str) -> Result<Self, TrialError> {
         let file = path.display().to_string();
-        let raw: RawTrial = toml::from_str(text).map_err(|e| {
-            let (line, column) = e
-                .span()
-                .map_or((0, 0), |span| line_column(text, span.start));
-            TrialError::Syntax {
-                file: file.clone(),
-                line,
-                column,
-                message: e.message().trim().to_owned(),
-            }
-        })?;
+        let raw: RawTrial = parse_toml(&file, text)?;
         let dir = path.parent().unwrap_or_else(|| Path::new("")).to_path_buf();
         Checker { file, dir }.check(path, raw)
     }
+}
+
+/// `text` of file `file` deserialised, syntax and schema errors with their line and column.
+fn parse_toml<T: serde::de::DeserializeOwned>(file: &str, text: &str) -> Result<T, TrialError> {
+    toml::from_str(text).map_err(|e| {
+        let (line, column) = e
+            .span()
+            .map_or((0, 0), |span| line_column(text, span.start));
+        TrialError::Syntax {
+            file: file.to_owned(),
+            line,
+            column,
+            message: e.message().trim().to_owned(),
+        }
+    })
+}
+
+/// The length unit of a plate geometry named `v`: `auto`, or a unit of
+/// [`crate::io::c3d::length_unit_of`] (`mm`, `cm`, `m`, `in`, `ft`, …).
+fn parse_length_unit(v: &str) -> Option<crate::io::c3d::LengthUnit> {
+    if v.trim().eq_ignore_ascii_case("auto") {
+        return Some(crate::io::c3d::LengthUnit::Auto);
+    }
+    crate::io::c3d::length_unit_of(v).map(crate::io::c3d::LengthUnit::Fixed)
 }
 
 /// 1-based line and column (in characters) of byte offset `offset` of `text`.
@@ -531,13 +592,7 @@ impl Checker {
     }
 
     fn check(&self, path: &Path, raw: RawTrial) -> Result<Trial, TrialError> {
-        let section = raw.trial.unwrap_or(RawTrialSection {
-            name: None,
-            description: None,
-            gravity: None,
-            min_normal_force: None,
-            missing_samples: None,
-        });
+        let section = raw.trial.unwrap_or_default();
         let name = match section.name {
             Some(n) if n.trim().is_empty() => return Err(self.invalid("trial.name", "empty")),
             Some(n) => n,
@@ -641,6 +696,8 @@ impl Checker {
             contacts,
             motion_lowpass_hz,
             motion_bag,
+            body_mass: None,
+            sidecar: None,
         })
     }
 
@@ -973,10 +1030,20 @@ impl Checker {
                         )
                     })?,
                 };
+                let length_unit = match s.length_unit.as_deref() {
+                    None => crate::io::c3d::LengthUnit::Auto,
+                    Some(v) => parse_length_unit(v).ok_or_else(|| {
+                        self.invalid(
+                            key("sensor.length_unit"),
+                            format!("`{v}`: expected \"auto\", \"mm\", \"cm\", \"m\", \"in\" or \"ft\""),
+                        )
+                    })?,
+                };
                 SensorSpec::ForcePlate {
                     file: file(&s)?,
                     plate,
                     sign,
+                    length_unit,
                 }
             }
             "load_cells" => {
@@ -1068,6 +1135,9 @@ impl Checker {
                 ))
             }
         };
+        if s.length_unit.is_some() && !matches!(sensor, SensorSpec::ForcePlate { .. }) {
+            return Err(self.invalid(key("sensor.length_unit"), "only for `force_plate` sensors"));
+        }
         if s.frame.is_some() && !matches!(sensor, SensorSpec::OpenSimGrf { .. }) {
             return Err(self.invalid(key("sensor.frame"), "only for `opensim_grf` sensors"));
         }

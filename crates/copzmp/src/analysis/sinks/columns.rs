@@ -37,7 +37,7 @@ fn number<T>(r: &Result<T, impl Sized>, f: impl FnOnce(&T) -> f64) -> Cell {
 }
 
 /// Every column of a sample, in order: `time`, `phase`, `terrain`, `loaded`; per contact
-/// `normal_force`, `loaded`, `cop.x y z`, `cop.status`; then the net CoP, the plane normal,
+/// `normal_force`, `loaded`, `cop.x y z`, `cop.status`, `free_moment`; then the net CoP, the plane normal,
 /// Honda's virtual ZMP, the model ZMP, the CoP–ZMP distance and residuals, the margins. **Add
 /// a column here** (and in `docs/formats.md`): the CSV, its header and the Python columns
 /// follow.
@@ -55,6 +55,7 @@ pub fn visit(s: &SampleResult, contacts: &[ContactResult], v: &mut impl CellVisi
         v.contact_cell(i, "cop.y", number(&c.cop, |p| p.y));
         v.contact_cell(i, "cop.z", number(&c.cop, |p| p.z));
         v.contact_cell(i, "cop.status", Code(status_code(&c.cop)));
+        v.contact_cell(i, "free_moment", number(&c.free_moment, |m| *m));
     }
     v.sample_cell("cop.x", number(&s.cop, |c| c.point.x));
     v.sample_cell("cop.y", number(&s.cop, |c| c.point.y));

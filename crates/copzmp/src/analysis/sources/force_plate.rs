@@ -6,8 +6,8 @@ use std::path::Path;
 
 use super::{AnalysisError, ContactSource, LoadContext, SampleInputs, TIME_TOLERANCE};
 use crate::analysis::Status;
-use crate::io::c3d::{C3dError, ForcePlateSeries, PlateSign};
-use crate::spatial::{Plane, Wrench};
+use crate::io::c3d::{C3dError, ForcePlateSeries, LengthUnit, PlateSign};
+use crate::spatial::{Plane, Pose, Wrench};
 
 /// A force plate, its series kept until [`ContactSource::align`] resamples it.
 #[derive(Debug, Clone)]
@@ -16,6 +16,9 @@ pub struct ForcePlate {
     pub plate: usize,
     /// The plate's top surface.
     pub surface: Plane,
+    /// `world_from_surface` and the plate outline in it
+    /// ([`crate::contact::force_plate::ForcePlate::surface_outline`]).
+    pub outline: (Pose, [[f64; 2]; 4]),
     /// The plate series of its file (dropped once resampled).
     series: Option<ForcePlateSeries>,
     /// The wrench at each sample of the recording ([`Status::MissingData`] when no plate
@@ -30,10 +33,11 @@ impl ForcePlate {
         file: &Path,
         plate: usize,
         sign: PlateSign,
+        length_unit: LengthUnit,
         cx: &mut LoadContext<'_>,
     ) -> Result<Self, AnalysisError> {
         let trial_file = cx.trial_file.clone();
-        let series = cx.c3d(file, sign)?;
+        let series = cx.c3d(file, sign, length_unit)?;
         if plate >= series.plates.len() || series.is_empty() {
             return Err(AnalysisError::NoSuchPlate {
                 file: trial_file,
@@ -57,9 +61,14 @@ impl ForcePlate {
                 },
             });
         };
+        let outline = series.plates[plate]
+            .usable()
+            .map(|p| p.surface_outline())
+            .unwrap_or((Pose::identity(), [[0.0; 2]; 4]));
         Ok(Self {
             plate,
             surface: first.surface,
+            outline,
             series: Some(series.clone()),
             wrenches: Vec::new(),
         })
@@ -87,6 +96,18 @@ impl ContactSource for ForcePlate {
         if let Some(series) = self.series.take() {
             self.wrenches = resample_plate(&series, self.plate, time);
         }
+    }
+
+    /// The analog sample times of the plate's file.
+    fn own_times(&self) -> Option<Vec<f64>> {
+        self.series
+            .as_ref()
+            .map(|s| (0..s.len()).map(|k| s.time(k)).collect())
+    }
+
+    /// The plate's surface and outline.
+    fn fixed_footprint(&self) -> Option<(Pose, Vec<[f64; 2]>)> {
+        Some((self.outline.0, self.outline.1.to_vec()))
     }
 }
 

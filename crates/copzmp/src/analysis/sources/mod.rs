@@ -48,7 +48,7 @@ pub use world_wrench::WorldWrench;
 use super::Status;
 use crate::algorithms::kinematics::Kinematics;
 use crate::contact::ft_sensor::FootMotion;
-use crate::io::c3d::{ForcePlateSeries, PlateSign};
+use crate::io::c3d::{ForcePlateSeries, LengthUnit, PlateSign};
 use crate::io::motion::Motion;
 use crate::io::table::{Table, TableError};
 use crate::io::trial::{BodySpec, MissingPolicy, SensorSpec, Trial};
@@ -96,6 +96,20 @@ pub trait ContactSource: std::fmt::Debug + Send + Sync {
     /// series at them). Default: nothing.
     fn align(&mut self, time: &[f64]) {
         let _ = time;
+    }
+
+    /// The sample times of the source's own clock (a force plate: its analog samples; an
+    /// OpenSim file: its rows), s, before [`ContactSource::align`]: the recording's time base
+    /// when the trial reads no CSV table and its body gives none. Default: none.
+    fn own_times(&self) -> Option<Vec<f64>> {
+        None
+    }
+
+    /// For a source fixed in the world (a force plate): `world_from_sole` (origin and z axis on
+    /// its surface) and its outline polygon in that frame (x, y, m): the contact's sole and
+    /// footprint when the contact has no model `link` and no `footprint`. Default: none.
+    fn fixed_footprint(&self) -> Option<(Pose, Vec<[f64; 2]>)> {
+        None
     }
 }
 
@@ -171,7 +185,7 @@ pub struct LoadContext<'a> {
     pub trial_file: String,
     tables: Vec<(PathBuf, Table)>,
     model: Option<(Model, String)>,
-    c3ds: Vec<((PathBuf, PlateSign), ForcePlateSeries)>,
+    c3ds: Vec<((PathBuf, PlateSign, LengthUnit), ForcePlateSeries)>,
     /// Warnings of the files read so far (C3D), once per file.
     /// A ROS 2 bag motion and its F/T tables ([`bag`]).
     bag: Option<bag::BagRead>,
@@ -295,17 +309,18 @@ impl<'a> LoadContext<'a> {
         })
     }
 
-    /// The force-plate series of C3D file `path` with plate sign `sign`, read once; its warnings
-    /// are recorded (for `summary.json`).
+    /// The force-plate series of C3D file `path` with plate sign `sign` and length unit
+    /// `length_unit`, read once; its warnings are recorded (for `summary.json`).
     pub fn c3d(
         &mut self,
         path: &Path,
         sign: PlateSign,
+        length_unit: LengthUnit,
     ) -> Result<&ForcePlateSeries, AnalysisError> {
         let index = match self
             .c3ds
             .iter()
-            .position(|(p, _)| p.0 == path && p.1 == sign)
+            .position(|(p, _)| p.0 == path && p.1 == sign && p.2 == length_unit)
         {
             Some(k) => k,
             None => {
@@ -317,6 +332,7 @@ impl<'a> LoadContext<'a> {
                     .map_err(c3d_err)?
                     .force_plate_series(&crate::io::c3d::PlateOptions {
                         sign,
+                        length_unit,
                         ..crate::io::c3d::PlateOptions::default()
                     })
                     .map_err(c3d_err)?;
@@ -329,7 +345,8 @@ impl<'a> LoadContext<'a> {
                         }
                     }));
                 }
-                self.c3ds.push(((path.to_path_buf(), sign), series));
+                self.c3ds
+                    .push(((path.to_path_buf(), sign, length_unit), series));
                 self.c3ds.len() - 1
             }
         };
@@ -375,9 +392,12 @@ pub fn contact_source(
             cells,
             axes,
         } => Box::new(LoadCells::load(file, prefix, cells, *axes, cx)?),
-        SensorSpec::ForcePlate { file, plate, sign } => {
-            Box::new(ForcePlate::load(i, file, *plate, *sign, cx)?)
-        }
+        SensorSpec::ForcePlate {
+            file,
+            plate,
+            sign,
+            length_unit,
+        } => Box::new(ForcePlate::load(i, file, *plate, *sign, *length_unit, cx)?),
         SensorSpec::OpenSimGrf { file, prefix, axes } => {
             Box::new(OpenSimGrf::load(file, prefix, *axes)?)
         }

@@ -82,6 +82,11 @@ impl ContactSource for OpenSimGrf {
             .unwrap_or(Err(Status::MissingData))
     }
 
+    /// The times of the file's rows.
+    fn own_times(&self) -> Option<Vec<f64>> {
+        Some(self.times.clone())
+    }
+
     fn align(&mut self, time: &[f64]) {
         self.wrenches = time
             .iter()

@@ -5,14 +5,17 @@ use super::{
     body_source, contact_source, AnalysisError, BodySource, BodyWorkspace, ContactFrames,
     ContactSource, LoadContext, SampleInputs,
 };
+use crate::algorithms::gait_events::EventOptions;
 use crate::algorithms::kinematics::forward_kinematics;
+use crate::analysis::summary::contact_event_options;
 use crate::analysis::summary::InputWarning;
 use crate::analysis::Status;
+use crate::contact::force_plate::CoplanarTolerance;
 use crate::contact::ft_sensor::FootMotion;
 use crate::io::table::Table;
 use crate::io::trial::{BodySpec, Surface, Trial};
 use crate::model::{BaseJoint, Data, FrameId, Model, UrdfOptions};
-use crate::spatial::{Plane, Point3, Pose, Wrench};
+use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
 
 /// Two files share a time base when their `time` cells differ by less than this, s. 1 µs is far
 /// below any sampling period used in gait labs or on robots (≤ 10 kHz), and far above the
@@ -27,7 +30,8 @@ pub const SURFACE_TOLERANCE: f64 = 0.02;
 /// A trial's files, read and checked: the sources of every sample.
 #[derive(Debug)]
 pub struct Recording {
-    /// The trial.
+    /// The trial (with the footprints of the contacts fixed in the world filled in: see
+    /// [`Recording::fixed_soles`]).
     pub trial: Trial,
     /// With a ROS 2 bag motion: the stamp of time 0, ns (since the epoch for wall-clock
     /// stamps).
@@ -44,6 +48,10 @@ pub struct Recording {
     pub contact_planes: Vec<Plane>,
     /// The model frame of each contact's sole (`contact.link`), when there is a model.
     pub sole_frames: Vec<Option<FrameId>>,
+    /// `world_from_sole` of each contact fixed in the world (a force plate without a model
+    /// `link` or a `footprint`: its surface, [`ContactSource::fixed_footprint`]); its footprint
+    /// in [`Recording::trial`] is then the plate outline.
+    pub fixed_soles: Vec<Option<Pose>>,
     /// Warnings of the files read (C3D files read on despite a defect, plates flipped, joint
     /// names of a bag that the model lacks, doubtful URDF inertias, …), once per file; recorded in `summary.json`.
     pub warnings: Vec<InputWarning>,
@@ -138,6 +146,7 @@ impl Recording {
             }
             contacts.push(source);
         }
+        share_coplanar_plates(&contacts, &mut contact_planes);
         if trial.motion_lowpass_hz.is_some() {
             return Err(AnalysisError::Unsupported {
                 file: cx.trial_file.clone(),
@@ -147,13 +156,27 @@ impl Recording {
             });
         }
         let body = body_source(trial.body.as_ref(), &mut cx)?;
+        // A force plate without a model link or footprint: its surface is the sole, its
+        // outline the footprint.
+        let mut trial_out = trial.clone();
+        let mut fixed_soles = vec![None; contacts.len()];
+        for (i, (c, source)) in trial_out.contacts.iter_mut().zip(&contacts).enumerate() {
+            if c.link.is_none() && c.footprint.is_empty() {
+                if let Some((sole, outline)) = source.fixed_footprint() {
+                    fixed_soles[i] = Some(sole);
+                    c.footprint = outline;
+                }
+            }
+        }
         let trial_file = cx.trial_file.clone();
         let start_stamp_ns = cx.bag.take().map(|b| b.start_ns);
         let warnings = std::mem::take(&mut cx.warnings);
         let tables: Vec<Table> = cx.tables.into_iter().map(|(_, t)| t).collect();
         // The time base: the first CSV file read, else the body's own motion (a segment
-        // motion; force plates are resampled at it).
+        // motion; force plates are resampled at it), else the own clock of the first contact
+        // that has one (the analog samples of a force plate's C3D file, an OpenSim file's rows).
         let body_times = body.as_ref().and_then(|b| b.times());
+        let contact_times = contacts.iter().find_map(|c| c.own_times());
         let gives_time_base = body.as_ref().is_some_and(|b| b.gives_time_base());
         let time = match (tables.first(), &body_times) {
             (Some(reference), _) => {
@@ -169,13 +192,16 @@ impl Recording {
                 time
             }
             (None, Some((times, _))) if gives_time_base => times.to_vec(),
-            (None, _) => {
-                return Err(AnalysisError::Unsupported {
-                    file: trial_file,
-                    key: "contact".to_owned(),
-                    what: "force plates without a segment motion to give the time base".to_owned(),
-                })
-            }
+            (None, _) => match contact_times {
+                Some(times) if !times.is_empty() => times,
+                _ => {
+                    return Err(AnalysisError::Unsupported {
+                        file: trial_file,
+                        key: "contact".to_owned(),
+                        what: "a trial without a time base (no CSV table, body motion or sensor file with its own sample times)".to_owned(),
+                    })
+                }
+            },
         };
         for &i in &pending_surface {
             contact_planes[i] =
@@ -191,7 +217,7 @@ impl Recording {
         }
         drop(body_times);
         Ok(Self {
-            trial: trial.clone(),
+            trial: trial_out,
             start_stamp_ns,
             time,
             tables,
@@ -199,8 +225,22 @@ impl Recording {
             body,
             contact_planes,
             sole_frames,
+            fixed_soles,
             warnings,
         })
+    }
+
+    /// The settings of the gait-event detector for the summary: when every contact is a force
+    /// plate, the gait-lab defaults of [`EventOptions::default`] (30 N / 20 N above a baseline
+    /// estimated per plate, stances of 0.1 s or more: plates are often not zeroed), the same as
+    /// `copzmp c3d --events`; otherwise [`contact_event_options`] with the trial's
+    /// `min_normal_force` (calibrated sensors, zero baseline).
+    pub fn event_options(&self) -> EventOptions {
+        if !self.contacts.is_empty() && self.contacts.iter().all(|c| c.kind() == "force_plate") {
+            EventOptions::default()
+        } else {
+            contact_event_options(self.trial.min_normal_force)
+        }
     }
 
     /// Number of samples.
@@ -218,7 +258,7 @@ impl Recording {
                 .map_or_else(BodyWorkspace::default, |b| b.workspace()),
             wrenches: vec![Err(Status::MissingData); k],
             gravito_inertial: Err(Status::NoBody),
-            soles: vec![None; k],
+            soles: self.fixed_soles.clone(),
             sensors: vec![None; k],
         }
     }
@@ -240,6 +280,11 @@ impl Recording {
             ),
             None => Err(Status::NoBody),
         };
+        for (sole, fixed) in ws.soles.iter_mut().zip(&self.fixed_soles) {
+            if fixed.is_some() {
+                *sole = *fixed;
+            }
+        }
         for c in 0..self.contacts.len() {
             ws.wrenches[c] = self.contact_wrench(c, sample, ws);
         }
@@ -337,6 +382,43 @@ fn choose_surface(
         nearest,
         tolerance: SURFACE_TOLERANCE,
     })
+}
+
+/// Force plates whose surfaces are one plane within [`CoplanarTolerance::default`] (1°, 5 mm:
+/// survey errors of the corners) share their mean plane (mean point, mean normal), so that the
+/// pipeline treats them as one plane — the net CoP of eq. (13) — as the C3D reader's combined
+/// CoP does, not as two planes a few milliradians apart (eqs. 25–35 with a virtual plane of
+/// no physical meaning). A plate's CoP moves by about the plane offset times its
+/// friction-to-normal force ratio (≤ 0.2 mm on surveyed plates).
+fn share_coplanar_plates(contacts: &[Box<dyn ContactSource>], planes: &mut [Plane]) {
+    let tolerance = CoplanarTolerance::default();
+    let is_plate: Vec<bool> = contacts.iter().map(|c| c.kind() == "force_plate").collect();
+    let mut done = vec![false; planes.len()];
+    for i in 0..planes.len() {
+        if !is_plate[i] || done[i] {
+            continue;
+        }
+        let group: Vec<usize> = (i..planes.len())
+            .filter(|&j| is_plate[j] && !done[j] && tolerance.holds(&planes[i], &planes[j]))
+            .collect();
+        if group.len() < 2 {
+            continue;
+        }
+        let n = group.len() as f64;
+        let point = group
+            .iter()
+            .fold(Vec3::zeros(), |a, &j| a + planes[j].point.coords)
+            / n;
+        let normal = group
+            .iter()
+            .fold(Vec3::zeros(), |a, &j| a + planes[j].normal.into_inner());
+        if let Ok(mean) = Plane::new(Point3::from(point), normal) {
+            for &j in &group {
+                planes[j] = mean;
+                done[j] = true;
+            }
+        }
+    }
 }
 
 fn check_same_time(

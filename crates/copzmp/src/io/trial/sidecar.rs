@@ -1,0 +1,645 @@
+//! C3D files as trials (`docs/formats.md`, "C3D trials"): a C3D file where a trial file would
+//! go is a plates-only trial of its usable force plates (contacts `fp1`, `fp2`, … in
+//! `FORCE_PLATFORM` order); a **sidecar** beside it — the file of the same stem with the
+//! extension `.toml` (`walk.c3d` → `walk.toml`, same folder) — may add what the C3D lacks: the
+//! trial's name, description and thresholds (`[trial]`, as in a trial file), the plate options
+//! (`[c3d]`: `plate_sign`, `length_unit`, `plates`), which foot stands on which plate (`[feet]`)
+//! and the body mass (`[body] mass`).
+//!
+//! A `.toml` file beside a C3D file of the same stem is that C3D's sidecar unless it declares
+//! contacts (`[[contact]]`): then it is a trial file of its own ([`classify_toml`]).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use super::{
+    parse_length_unit, parse_toml, Checker, RawContact, RawSensor, RawTrial, RawTrialSection,
+    Trial, TrialError, MAX_TRIAL_FILE_BYTES,
+};
+use crate::io::c3d::{C3d, C3dError, PlateOptions, PlateSign};
+
+/// Keys of a sidecar's `[body]` reserved for the whole-body model from the C3D's markers (a
+/// marker set such as Plug-in Gait): not supported by this build, refused with a message.
+pub const RESERVED_BODY_KEYS: [&str; 2] = ["markers", "model"];
+
+/// Whether `path` is named as a C3D file (extension `c3d`, any case).
+///
+/// ```
+/// use copzmp::io::trial::is_c3d_path;
+/// assert!(is_c3d_path("lab/TYPE-2.C3D".as_ref()) && !is_c3d_path("walk.toml".as_ref()));
+/// ```
+pub fn is_c3d_path(path: &Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("c3d"))
+}
+
+/// The sidecar of C3D file `c3d`: the file of the same stem with the extension `.toml` in the
+/// same folder (`walk.c3d` → `walk.toml`, `TYPE-2.C3D` → `TYPE-2.toml`), when it exists.
+///
+/// ```
+/// let dir = std::env::temp_dir().join(format!("copzmp-doc-sidecar-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// std::fs::write(dir.join("walk.toml"), "[body]\nmass = 70\n").unwrap();
+/// assert_eq!(copzmp::io::trial::sidecar_of(&dir.join("walk.c3d")), Some(dir.join("walk.toml")));
+/// assert_eq!(copzmp::io::trial::sidecar_of(&dir.join("run.c3d")), None);
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
+pub fn sidecar_of(c3d: &Path) -> Option<PathBuf> {
+    let p = c3d.with_extension("toml");
+    p.is_file().then_some(p)
+}
+
+/// What a `.toml` file is when trial files are gathered from a folder.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum TomlRole {
+    /// A trial file.
+    Trial,
+    /// The sidecar of this C3D file (same stem, same folder), not a trial of its own.
+    Sidecar {
+        /// The C3D file.
+        c3d: PathBuf,
+    },
+}
+
+/// The C3D file of the same stem beside `toml` (extension `c3d` or `C3D`), if any.
+fn c3d_beside(toml: &Path) -> Option<PathBuf> {
+    ["c3d", "C3D"]
+        .into_iter()
+        .map(|e| toml.with_extension(e))
+        .find(|p| p.is_file())
+}
+
+/// Whether a TOML text declares contacts (`[[contact]]`): a trial file, not a sidecar. A text
+/// that does not parse is judged by a line that starts with `[[contact]]`.
+fn declares_contacts(text: &str) -> bool {
+    match toml::from_str::<toml::Table>(text) {
+        Ok(t) => t.contains_key("contact"),
+        Err(_) => text
+            .lines()
+            .any(|l| l.trim_start().starts_with("[[contact]]")),
+    }
+}
+
+/// Whether the `.toml` file `path` is a trial file or the sidecar of the C3D file beside it: a
+/// sidecar when a C3D file of the same stem is in the same folder and the TOML declares no
+/// `[[contact]]`.
+///
+/// ```
+/// use copzmp::io::trial::{classify_toml, TomlRole};
+/// let dir = std::env::temp_dir().join(format!("copzmp-doc-classify-{}", std::process::id()));
+/// std::fs::create_dir_all(&dir).unwrap();
+/// std::fs::write(dir.join("walk.c3d"), b"").unwrap();
+/// std::fs::write(dir.join("walk.toml"), "[feet]\nleft = 1\n").unwrap();
+/// std::fs::write(dir.join("run.toml"), "[[contact]]\nname = \"l\"\n").unwrap();
+/// assert_eq!(classify_toml(&dir.join("walk.toml")), TomlRole::Sidecar { c3d: dir.join("walk.c3d") });
+/// assert_eq!(classify_toml(&dir.join("run.toml")), TomlRole::Trial);
+/// # std::fs::remove_dir_all(&dir).unwrap();
+/// ```
+pub fn classify_toml(path: &Path) -> TomlRole {
+    let Some(c3d) = c3d_beside(path) else {
+        return TomlRole::Trial;
+    };
+    match read_text(path) {
+        Ok(Text::Toml(text)) if declares_contacts(&text) => TomlRole::Trial,
+        Ok(Text::Toml(_)) => TomlRole::Sidecar { c3d },
+        // Not readable as text: a trial file, whose error is then reported once.
+        _ => TomlRole::Trial,
+    }
+}
+
+/// Whether the C3D file `c3d` is the data of a trial file of the same stem beside it (a `.toml`
+/// that declares `[[contact]]`): a folder run then analyses that trial, not the C3D alone.
+pub(crate) fn c3d_has_own_trial(c3d: &Path) -> bool {
+    sidecar_of(c3d)
+        .is_some_and(|t| matches!(read_text(&t), Ok(Text::Toml(text)) if declares_contacts(&text)))
+}
+
+/// The content of a file given as a trial.
+pub(super) enum Text {
+    /// UTF-8 text without NUL bytes: TOML.
+    Toml(String),
+    /// A C3D file (its header holds the C3D key).
+    C3d,
+}
+
+/// Whether `head` (the first bytes of a file) is a C3D header: 512 bytes or more, the parameter
+/// block pointer ≥ 2, the key 0x50 in byte 1, and a NUL byte (which no TOML text holds).
+fn looks_like_c3d(head: &[u8]) -> bool {
+    head.len() >= 512 && head[0] >= 2 && head[1] == 0x50 && head[..512].contains(&0)
+}
+
+/// Reads a file given as a trial: its text, or that it is a C3D file; a file that is neither is
+/// [`TrialError::NotATrial`].
+pub(super) fn read_text(path: &Path) -> Result<Text, TrialError> {
+    use std::io::Read as _;
+    let file = path.display().to_string();
+    let io = |error| TrialError::Io {
+        file: file.clone(),
+        error,
+    };
+    let bytes = std::fs::metadata(path).map_err(io)?.len();
+    if bytes > MAX_TRIAL_FILE_BYTES {
+        let mut head = Vec::with_capacity(512);
+        std::fs::File::open(path)
+            .and_then(|f| f.take(512).read_to_end(&mut head))
+            .map_err(io)?;
+        if looks_like_c3d(&head) {
+            return Ok(Text::C3d);
+        }
+        return Err(TrialError::TooLarge {
+            file,
+            bytes,
+            max: MAX_TRIAL_FILE_BYTES,
+        });
+    }
+    let data = std::fs::read(path).map_err(io)?;
+    if looks_like_c3d(&data) {
+        return Ok(Text::C3d);
+    }
+    let not_c3d = |b: &[u8]| match b.get(1) {
+        Some(k) => format!("header byte 1 is {k:#04x} where a C3D file has 0x50"),
+        None => "too short for a C3D header".to_owned(),
+    };
+    match String::from_utf8(data) {
+        Ok(text) if !text.contains('\0') => Ok(Text::Toml(text)),
+        Ok(text) => Err(TrialError::NotATrial {
+            file,
+            reason: format!(
+                "a NUL byte at byte {} (binary data, not TOML text); {}",
+                text.find('\0').unwrap_or(0),
+                not_c3d(text.as_bytes())
+            ),
+        }),
+        Err(e) => Err(TrialError::NotATrial {
+            file,
+            reason: format!(
+                "byte {} is not UTF-8 text; {}",
+                e.utf8_error().valid_up_to(),
+                not_c3d(e.as_bytes())
+            ),
+        }),
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSidecar {
+    trial: Option<RawTrialSection>,
+    c3d: Option<RawC3d>,
+    #[serde(default)]
+    feet: BTreeMap<String, toml::Value>,
+    body: Option<RawSidecarBody>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawC3d {
+    plate_sign: Option<String>,
+    length_unit: Option<String>,
+    plates: Option<Vec<i64>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawSidecarBody {
+    mass: Option<f64>,
+    // Reserved (RESERVED_BODY_KEYS): the whole-body model from the markers.
+    markers: Option<toml::Value>,
+    model: Option<toml::Value>,
+}
+
+/// A C3D trial's sidecar, parsed and checked as far as it can be without the C3D file (the
+/// plate numbers are checked against the file by [`Trial::from_c3d_data`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct C3dSidecar {
+    /// The sidecar file (for errors).
+    pub path: PathBuf,
+    section: Option<RawSection>,
+    /// `[c3d] plate_sign`, as written.
+    pub plate_sign: Option<String>,
+    /// `[c3d] length_unit`, as written.
+    pub length_unit: Option<String>,
+    /// `[c3d] plates`: the plates analysed (1-based), when given.
+    pub plates: Option<Vec<usize>>,
+    /// `[feet]`: foot name → the plates (1-based) it stands on.
+    pub feet: BTreeMap<String, Vec<usize>>,
+    /// `[body] mass`, kg.
+    pub body_mass: Option<f64>,
+}
+
+/// `[trial]` of a sidecar, kept to be checked with the trial.
+#[derive(Debug, Clone, PartialEq)]
+struct RawSection {
+    name: Option<String>,
+    description: Option<String>,
+    gravity: Option<[f64; 3]>,
+    min_normal_force: Option<f64>,
+    missing_samples: Option<super::MissingPolicy>,
+}
+
+/// Largest plate number accepted in a sidecar (as `plate` of a trial file).
+const MAX_PLATE: i64 = 64;
+
+impl C3dSidecar {
+    /// Reads and checks the sidecar file `path`.
+    pub fn read(path: &Path) -> Result<Self, TrialError> {
+        match read_text(path)? {
+            Text::Toml(text) => Self::from_str(path, &text),
+            Text::C3d => Err(TrialError::NotATrial {
+                file: path.display().to_string(),
+                reason: "a C3D file where its sidecar (TOML) was expected".to_owned(),
+            }),
+        }
+    }
+
+    /// Parses and checks a sidecar from its text; `path` names it in errors.
+    ///
+    /// ```
+    /// use copzmp::io::trial::C3dSidecar;
+    /// let s = C3dSidecar::from_str("walk.toml".as_ref(), "[feet]\nleft = 1\nright = [2, 3]\n[body]\nmass = 71.5\n").unwrap();
+    /// assert_eq!(s.feet["right"], vec![2, 3]);
+    /// assert_eq!(s.body_mass, Some(71.5));
+    /// let e = C3dSidecar::from_str("walk.toml".as_ref(), "[body]\nmarkers = \"plug-in-gait\"\n").unwrap_err();
+    /// assert!(e.to_string().contains("body.markers"), "{e}");
+    /// ```
+    #[allow(clippy::should_implement_trait)]
+    pub fn from_str(path: &Path, text: &str) -> Result<Self, TrialError> {
+        let file = path.display().to_string();
+        if declares_contacts(text) {
+            return Err(TrialError::Invalid {
+                file,
+                key: "contact".to_owned(),
+                message: "this file declares [[contact]]: it is a trial file of its own, not the sidecar of the C3D file beside it; analyse it (`copzmp analyze` on this file) or rename it".to_owned(),
+            });
+        }
+        let raw: RawSidecar = parse_toml(&file, text)?;
+        let invalid = |key: String, message: String| TrialError::Invalid {
+            file: file.clone(),
+            key,
+            message,
+        };
+        let plate_number = |key: &str, v: i64| -> Result<usize, TrialError> {
+            if (1..=MAX_PLATE).contains(&v) {
+                Ok(v as usize)
+            } else {
+                Err(invalid(
+                    key.to_owned(),
+                    format!("{v}: must be a plate number 1 to {MAX_PLATE} (1 = first plate of the file)"),
+                ))
+            }
+        };
+        let mut body_mass = None;
+        if let Some(b) = &raw.body {
+            for (key, given) in [
+                ("markers", b.markers.is_some()),
+                ("model", b.model.is_some()),
+            ] {
+                if given {
+                    return Err(invalid(
+                        format!("body.{key}"),
+                        "a whole-body model from the C3D's markers (a marker set such as Plug-in Gait) is not supported by this build yet: a C3D trial is analysed from its force plates only; remove the key".to_owned(),
+                    ));
+                }
+            }
+            if let Some(m) = b.mass {
+                if !(m.is_finite() && m > 0.0 && m < 1000.0) {
+                    return Err(invalid(
+                        "body.mass".to_owned(),
+                        format!("{m} kg: must be a positive body mass below 1000 kg"),
+                    ));
+                }
+                body_mass = Some(m);
+            }
+        }
+        let (plate_sign, length_unit, plates) = match raw.c3d {
+            Some(c) => {
+                if let Some(v) = &c.plate_sign {
+                    if PlateSign::parse(v).is_none() {
+                        return Err(invalid(
+                            "c3d.plate_sign".to_owned(),
+                            format!("`{v}`: expected \"auto\", \"reaction\" or \"action\""),
+                        ));
+                    }
+                }
+                if let Some(v) = &c.length_unit {
+                    if parse_length_unit(v).is_none() {
+                        return Err(invalid(
+                            "c3d.length_unit".to_owned(),
+                            format!(
+                                "`{v}`: expected \"auto\", \"mm\", \"cm\", \"m\", \"in\" or \"ft\""
+                            ),
+                        ));
+                    }
+                }
+                let plates = match c.plates {
+                    None => None,
+                    Some(list) if list.is_empty() => {
+                        return Err(invalid(
+                            "c3d.plates".to_owned(),
+                            "empty: list the plates to analyse, or leave the key out for all"
+                                .to_owned(),
+                        ))
+                    }
+                    Some(list) => {
+                        let mut out: Vec<usize> = Vec::with_capacity(list.len());
+                        for v in list {
+                            let n = plate_number("c3d.plates", v)?;
+                            if out.contains(&n) {
+                                return Err(invalid(
+                                    "c3d.plates".to_owned(),
+                                    format!("plate {n} appears twice"),
+                                ));
+                            }
+                            out.push(n);
+                        }
+                        Some(out)
+                    }
+                };
+                (c.plate_sign, c.length_unit, plates)
+            }
+            None => (None, None, None),
+        };
+        let mut feet: BTreeMap<String, Vec<usize>> = BTreeMap::new();
+        for (foot, value) in &raw.feet {
+            let key = format!("feet.{foot}");
+            if foot.trim().is_empty() || foot.contains([',', '.', '"']) {
+                return Err(invalid(
+                    key,
+                    "a foot name names its contact: non-empty, without `,`, `.` or `\"`".to_owned(),
+                ));
+            }
+            let numbers: Vec<i64> = match value {
+                toml::Value::Integer(n) => vec![*n],
+                toml::Value::Array(a) if !a.is_empty() => {
+                    let mut v = Vec::with_capacity(a.len());
+                    for x in a {
+                        match x.as_integer() {
+                            Some(n) => v.push(n),
+                            None => {
+                                return Err(invalid(
+                                    key,
+                                    format!("`{x}`: expected plate numbers (1 = first plate)"),
+                                ))
+                            }
+                        }
+                    }
+                    v
+                }
+                other => return Err(invalid(
+                    key,
+                    format!(
+                        "`{other}`: expected a plate number or a list of them (1 = first plate)"
+                    ),
+                )),
+            };
+            let mut list = Vec::with_capacity(numbers.len());
+            for n in numbers {
+                let n = plate_number(&key, n)?;
+                if let Some((other, _)) = feet.iter().find(|(_, l)| l.contains(&n)) {
+                    return Err(invalid(key, format!("plate {n} is also under `{other}`")));
+                }
+                if list.contains(&n) {
+                    return Err(invalid(key, format!("plate {n} appears twice")));
+                }
+                list.push(n);
+            }
+            feet.insert(foot.clone(), list);
+        }
+        Ok(Self {
+            path: path.to_path_buf(),
+            section: raw.trial.map(|t| RawSection {
+                name: t.name,
+                description: t.description,
+                gravity: t.gravity,
+                min_normal_force: t.min_normal_force,
+                missing_samples: t.missing_samples,
+            }),
+            plate_sign,
+            length_unit,
+            plates,
+            feet,
+            body_mass,
+        })
+    }
+}
+
+impl Trial {
+    /// The plates-only trial of C3D file `path` (given where a trial file would go): one
+    /// `force_plate` contact per usable plate (`fp1`, `fp2`, … in `FORCE_PLATFORM` order, or the
+    /// foot names of the sidecar's `[feet]`), with the sidecar ([`sidecar_of`]) read when it
+    /// exists. The contacts' footprints are the plate outlines (set when the recording is
+    /// loaded); there is no body, so no ZMP.
+    pub fn from_c3d(path: &Path) -> Result<Self, TrialError> {
+        let sidecar = sidecar_of(path).map(|p| C3dSidecar::read(&p)).transpose()?;
+        let c3d = C3d::read(path).map_err(|e| c3d_error(path, e))?;
+        Self::from_c3d_data(path, &c3d, sidecar.as_ref())
+    }
+
+    /// [`Trial::from_c3d`] on a C3D file already read (`path` names it and anchors the trial)
+    /// and its sidecar, if any.
+    ///
+    /// ```no_run
+    /// use copzmp::io::{c3d::C3d, trial::Trial};
+    /// let path = std::path::Path::new("walk.c3d");
+    /// let trial = Trial::from_c3d_data(path, &C3d::read(path).unwrap(), None).unwrap();
+    /// assert_eq!(trial.contacts[0].name, "fp1");
+    /// ```
+    pub fn from_c3d_data(
+        path: &Path,
+        c3d: &C3d,
+        sidecar: Option<&C3dSidecar>,
+    ) -> Result<Self, TrialError> {
+        let c3d_file = path.display().to_string();
+        let file = sidecar.map_or_else(|| c3d_file.clone(), |s| s.path.display().to_string());
+        let invalid = |key: &str, message: String| TrialError::Invalid {
+            file: file.clone(),
+            key: key.to_owned(),
+            message,
+        };
+        let sign = sidecar
+            .and_then(|s| s.plate_sign.as_deref())
+            .and_then(PlateSign::parse)
+            .unwrap_or_default();
+        let length_unit = sidecar
+            .and_then(|s| s.length_unit.as_deref())
+            .and_then(parse_length_unit)
+            .unwrap_or_default();
+        let set = c3d
+            .force_plates(&PlateOptions {
+                sign,
+                length_unit,
+                ..PlateOptions::default()
+            })
+            .map_err(|e| c3d_error(path, e))?;
+        if set.plates.is_empty() {
+            return Err(TrialError::NoPlates { file: c3d_file });
+        }
+        let count = set.plates.len();
+        let why_unusable = |n: usize| {
+            set.plates[n - 1]
+                .plate
+                .as_ref()
+                .err()
+                .map(|s| s.to_string())
+        };
+        let name = path
+            .file_name()
+            .map_or_else(|| c3d_file.clone(), |n| n.to_string_lossy().into_owned());
+        let check_number = |key: &str, n: usize| -> Result<(), TrialError> {
+            if n > count {
+                return Err(invalid(
+                    key,
+                    format!(
+                        "plate {n}: {name} has {count} force plate{} (1 to {count})",
+                        if count == 1 { "" } else { "s" }
+                    ),
+                ));
+            }
+            if let Some(why) = why_unusable(n) {
+                return Err(invalid(
+                    key,
+                    format!("plate {n} of {name} cannot be computed: {why}"),
+                ));
+            }
+            Ok(())
+        };
+        let used: Vec<usize> = match sidecar.and_then(|s| s.plates.as_ref()) {
+            Some(list) => {
+                for &n in list {
+                    check_number("c3d.plates", n)?;
+                }
+                list.clone()
+            }
+            None => (1..=count).filter(|&n| why_unusable(n).is_none()).collect(),
+        };
+        if used.is_empty() {
+            let reasons: Vec<String> = set
+                .plates
+                .iter()
+                .filter_map(|p| {
+                    p.plate
+                        .as_ref()
+                        .err()
+                        .map(|e| format!("force plate {}: {e}", p.number))
+                })
+                .collect();
+            return Err(TrialError::C3d {
+                file: c3d_file,
+                error: C3dError::NoUsablePlate {
+                    reasons: reasons.join("; "),
+                },
+            });
+        }
+        let mut foot_of: BTreeMap<usize, (&str, usize)> = BTreeMap::new();
+        if let Some(s) = sidecar {
+            for (foot, plates) in &s.feet {
+                let key = format!("feet.{foot}");
+                for &n in plates {
+                    check_number(&key, n)?;
+                    if !used.contains(&n) {
+                        return Err(invalid(
+                            &key,
+                            format!("plate {n} is not among the plates analysed (`c3d.plates`)"),
+                        ));
+                    }
+                    foot_of.insert(n, (foot.as_str(), plates.len()));
+                }
+            }
+        }
+        let contact_name = |n: usize| match foot_of.get(&n) {
+            Some((foot, 1)) => (*foot).to_owned(),
+            Some((foot, _)) => format!("{foot}_fp{n}"),
+            None => format!("fp{n}"),
+        };
+        let plate_sign = sidecar.and_then(|s| s.plate_sign.clone());
+        let unit = sidecar.and_then(|s| s.length_unit.clone());
+        let contact: Vec<RawContact> = used
+            .iter()
+            .map(|&n| RawContact {
+                name: contact_name(n),
+                link: None,
+                surface: None,
+                footprint: None,
+                friction: None,
+                sensor: RawSensor {
+                    kind: "force_plate".to_owned(),
+                    // Replaced by `path` below (a file name that is not UTF-8 stays intact).
+                    file: Some(name.clone()),
+                    plate: Some(toml::Value::Integer(n as i64)),
+                    plate_sign: plate_sign.clone(),
+                    length_unit: unit.clone(),
+                    ..RawSensor::default()
+                },
+            })
+            .collect();
+        let section = sidecar.and_then(|s| s.section.clone());
+        let labels: Vec<String> = used
+            .iter()
+            .map(|&n| match foot_of.get(&n) {
+                Some(_) => format!("fp{n} ({})", contact_name(n)),
+                None => format!("fp{n}"),
+            })
+            .collect();
+        let description = section
+            .as_ref()
+            .and_then(|s| s.description.clone())
+            .unwrap_or_else(|| {
+                format!(
+                    "force plates of {name}: {}; no body model, so no ZMP",
+                    labels.join(", ")
+                )
+            });
+        let raw = RawTrial {
+            trial: Some(RawTrialSection {
+                name: section.as_ref().and_then(|s| s.name.clone()),
+                description: Some(description),
+                gravity: section.as_ref().and_then(|s| s.gravity),
+                min_normal_force: section.as_ref().and_then(|s| s.min_normal_force),
+                missing_samples: section.as_ref().and_then(|s| s.missing_samples),
+            }),
+            model: None,
+            motion: None,
+            body: None,
+            surface: Vec::new(),
+            contact,
+        };
+        let dir = path.parent().unwrap_or_else(|| Path::new("")).to_path_buf();
+        let mut trial = Checker {
+            file: file.clone(),
+            dir,
+        }
+        .check(path, raw)?;
+        for c in &mut trial.contacts {
+            if let super::SensorSpec::ForcePlate { file, .. } = &mut c.sensor {
+                *file = path.to_path_buf();
+            }
+        }
+        trial.body_mass = match sidecar.and_then(|s| s.body_mass) {
+            Some(m) => Some(m),
+            None => c3d
+                .parameters
+                .number("PROCESSING", "Bodymass")
+                .ok()
+                .flatten()
+                .filter(|m| m.is_finite() && *m > 0.0 && *m < 1000.0),
+        };
+        trial.sidecar = sidecar.map(|s| s.path.clone());
+        Ok(trial)
+    }
+}
+
+/// A C3D reader error as a trial error naming the file once.
+fn c3d_error(path: &Path, error: C3dError) -> TrialError {
+    match error {
+        C3dError::Io { error, .. } => TrialError::Io {
+            file: path.display().to_string(),
+            error,
+        },
+        error => TrialError::C3d {
+            file: path.display().to_string(),
+            error,
+        },
+    }
+}
