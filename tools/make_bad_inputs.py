@@ -281,6 +281,31 @@ def c3d_cases():
     case("c3d/nan_rates.c3d", "c3d", "BadParameter", "ANALOG:RATE", c3d(nan_rates, rate=math.nan))
 
 
+def c3d_trial_cases():
+    """C3D files given where a trial file goes (`copzmp analyze FILE.c3d`, parser `trial`:
+    io::trial::Trial::read) and their sidecars FILE.toml (docs/formats.md, "C3D trials")."""
+    case("c3d_trial/no_plates.c3d", "trial", "NoPlates", "no force plate",
+         c3d(entries(used_plates=0)))
+    valid = c3d()
+    case("c3d_trial/unknown_plate.c3d", "trial", "Invalid", "feet.right", valid)
+    case("c3d_trial/unknown_plate.toml", "trial", "Invalid", "plate 3",
+         "[feet]\nleft = 1\nright = 3\n")
+    case("c3d_trial/markers.c3d", "trial", "Invalid", "body.markers", valid)
+    case("c3d_trial/markers.toml", "trial", "Invalid", "not supported",
+         '[body]\nmass = 70.0\nmarkers = "plug-in-gait"\n')
+    case("c3d_trial/sidecar_typo.c3d", "trial", "Syntax", "sidecar_typo.toml:2", valid)
+    case("c3d_trial/sidecar_typo.toml", "trial", "Syntax", "plate_sing",
+         '[c3d]\nplate_sing = "auto"\n')
+    case("c3d_trial/sidecar_with_contacts.c3d", "trial", "Invalid", "declares [[contact]]", valid)
+    case("c3d_trial/sidecar_with_contacts.toml", "recording", "NoSuchPlate",
+         "contact[0].sensor.plate",
+         '[[contact]]\nname = "left"\n'
+         'sensor = { kind = "force_plate", file = "sidecar_with_contacts.c3d", plate = 2 }\n')
+    png = b"\x89PNG\r\n\x1a\n" + bytes(range(256)) * 4
+    case("c3d_trial/binary.toml", "trial", "NotATrial", "binary.toml", png)
+    case("c3d_trial/not_c3d.c3d", "trial", "C3d", "parameter section", png)
+
+
 def c3d_event_cases():
     """Lab events (io/c3d/events.rs): the EVENT group and the header event section."""
     ev = entries() + [
@@ -534,7 +559,7 @@ def trial_cases():
          "[trial]\ngravity = [0, 0, nan]\n" + ok_contact)
     case("trial/name_is_a_path.toml", "trial", "Invalid", "trial.name",
          '[trial]\nname = "../../etc"\n' + ok_contact)
-    case("trial/not_utf8.toml", "trial", "Io", "not_utf8.toml", b'[trial]\nname = "\xff\xfe"\n')
+    case("trial/not_utf8.toml", "trial", "NotATrial", "byte 16", b'[trial]\nname = "\xff\xfe"\n')
     case("trial/no_such_dir/missing.toml", "trial", "Io", "missing.toml", None)
 
 
@@ -759,6 +784,7 @@ def main():
     os.makedirs(ROOT)
     c3d_cases()
     c3d_event_cases()
+    c3d_trial_cases()
     opensim_cases()
     urdf_cases()
     mjcf_cases()

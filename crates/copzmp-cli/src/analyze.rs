@@ -153,7 +153,16 @@ pub fn run(args: Args) -> anyhow::Result<()> {
                     bar.suspend(|| eprintln!("warning: {w}"));
                 }
             }
-            Err(e) => bar.suspend(|| eprintln!("error: {}: {e}", path.display())),
+            Err(e) => {
+                // The file is named once: by the error when it names it already.
+                let shown = path.display().to_string();
+                let text = e.to_string();
+                if text.contains(&shown) {
+                    bar.suspend(|| eprintln!("error: {text}"))
+                } else {
+                    bar.suspend(|| eprintln!("error: {shown}: {text}"))
+                }
+            }
         }
     })
     .context("batch analysis")?;

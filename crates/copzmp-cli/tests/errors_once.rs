@@ -1,6 +1,6 @@
 //! Errors said once (issue 19), as the CLI prints them (the whole chain, anyhow's `{:#}`): every
-//! trial and recording case of the bad-input corpus (`tests/bad_inputs/`) through `copzmp
-//! analyze`, and every URDF case through `copzmp zmp`, fails with exit code 2 and a message in
+//! trial, recording and C3D-trial case of the bad-input corpus (`tests/bad_inputs/`) through
+//! `copzmp analyze`, and every URDF case through `copzmp zmp`, fails with exit code 2 and a message in
 //! which no clause is said twice and no raw control character appears.
 
 use std::path::{Path, PathBuf};
@@ -42,6 +42,8 @@ fn cli_messages_say_each_clause_once() {
     for trial in files("trial", "toml")
         .into_iter()
         .chain(files("recording", "toml"))
+        .chain(files("c3d_trial", "c3d"))
+        .chain(files("c3d_trial", "toml"))
     {
         let args = vec![
             "analyze".into(),

@@ -393,8 +393,9 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                         "{name}: message `{message}` does not name the file"
                     ));
                 }
-                // Each layer adds its context once (issue 19).
-                if let Some(clause) = repeated_clause(&message) {
+                // Each layer adds its context once (issue 19); several warnings joined by ` | `
+                // are separate messages (two plates may have the same defect).
+                if let Some(clause) = message.split(" | ").find_map(repeated_clause) {
                     failures.push(format!("{name}: message `{message}` says `{clause}` twice"));
                 }
                 // Names from the file are printed escaped: no raw control characters (the line breaks of

@@ -88,6 +88,15 @@ pub enum TrialError {
         /// The reader's error (in the message, so not repeated as a source).
         error: crate::io::c3d::C3dError,
     },
+    /// The sidecar of a C3D file given as a trial is wrong (the error names the sidecar and its
+    /// line, column or key).
+    #[error("{error} (the sidecar of {c3d})")]
+    Sidecar {
+        /// The C3D file.
+        c3d: String,
+        /// What is wrong in the sidecar.
+        error: Box<TrialError>,
+    },
     /// A C3D file given as a trial declares no force plate: nothing to analyse without a trial
     /// file that names the body and contacts.
     #[error("{file}: no force plate (FORCE_PLATFORM:USED is 0 or absent): a C3D file alone is analysed from its force plates; write a trial file for other data")]
@@ -479,8 +488,9 @@ impl Trial {
     }
 
     /// Reads and checks a trial file, or makes the plates-only trial of a C3D file given where a
-    /// trial file would go ([`Trial::from_c3d`]): a file named `*.c3d` (any case), or a file
-    /// that is not UTF-8 text and whose header holds the C3D key. A file that is neither is
+    /// trial file would go ([`Trial::from_c3d`]): a file named `*.c3d` (any case), a file whose
+    /// head is a C3D header and parameter section, or the sidecar of a C3D file
+    /// ([`classify_toml`]). A file that is neither TOML text nor C3D is
     /// [`TrialError::NotATrial`].
     ///
     /// ```
@@ -500,6 +510,10 @@ impl Trial {
             sidecar::Text::Toml(text) => text,
             sidecar::Text::C3d => return Self::from_c3d(path),
         };
+        // The sidecar of a C3D file given itself: that C3D's trial.
+        if let TomlRole::Sidecar { c3d } = classify_toml(path) {
+            return Self::from_c3d(&c3d);
+        }
         Self::from_str(path, &text)
     }
 

@@ -124,10 +124,20 @@ pub(super) enum Text {
     C3d,
 }
 
-/// Whether `head` (the first bytes of a file) is a C3D header: 512 bytes or more, the parameter
-/// block pointer ≥ 2, the key 0x50 in byte 1, and a NUL byte (which no TOML text holds).
+/// Bytes of a file's head read to tell a C3D file: the header and a parameter section that
+/// starts at block 256 at the latest (its pointer is one byte).
+const C3D_HEAD: u64 = 256 * 512;
+
+/// Whether `head` (the first bytes of a file) starts a C3D file (C3D User Guide, header and
+/// parameter section): the parameter block pointer (byte 0) ≥ 2, the key 0x50 in byte 1, a
+/// processor type 84–86 in the fourth byte of the parameter section, and a NUL byte in the
+/// header (which no TOML text holds).
 fn looks_like_c3d(head: &[u8]) -> bool {
-    head.len() >= 512 && head[0] >= 2 && head[1] == 0x50 && head[..512].contains(&0)
+    if head.len() < 512 || head[0] < 2 || head[1] != 0x50 || !head[..512].contains(&0) {
+        return false;
+    }
+    let processor = (head[0] as usize - 1) * 512 + 3;
+    head.get(processor).is_some_and(|p| (84..=86).contains(p))
 }
 
 /// Reads a file given as a trial: its text, or that it is a C3D file; a file that is neither is
@@ -141,9 +151,9 @@ pub(super) fn read_text(path: &Path) -> Result<Text, TrialError> {
     };
     let bytes = std::fs::metadata(path).map_err(io)?.len();
     if bytes > MAX_TRIAL_FILE_BYTES {
-        let mut head = Vec::with_capacity(512);
+        let mut head = Vec::with_capacity(C3D_HEAD as usize);
         std::fs::File::open(path)
-            .and_then(|f| f.take(512).read_to_end(&mut head))
+            .and_then(|f| f.take(C3D_HEAD).read_to_end(&mut head))
             .map_err(io)?;
         if looks_like_c3d(&head) {
             return Ok(Text::C3d);
@@ -158,9 +168,11 @@ pub(super) fn read_text(path: &Path) -> Result<Text, TrialError> {
     if looks_like_c3d(&data) {
         return Ok(Text::C3d);
     }
-    let not_c3d = |b: &[u8]| match b.get(1) {
-        Some(k) => format!("header byte 1 is {k:#04x} where a C3D file has 0x50"),
-        None => "too short for a C3D header".to_owned(),
+    let not_c3d = |b: &[u8]| match b {
+        b if b.len() < 512 => format!("{} bytes, too short for a C3D header (512)", b.len()),
+        [_, k, ..] if *k != 0x50 => format!("header byte 1 is {k:#04x} where a C3D file has 0x50"),
+        [p, ..] => format!("no C3D parameter section at block {p}, where header byte 0 points"),
+        [] => "empty".to_owned(),
     };
     match String::from_utf8(data) {
         Ok(text) if !text.contains('\0') => Ok(Text::Toml(text)),
@@ -387,12 +399,14 @@ impl C3dSidecar {
                     }
                     v
                 }
-                other => return Err(invalid(
-                    key,
-                    format!(
+                other => {
+                    return Err(invalid(
+                        key,
+                        format!(
                         "`{other}`: expected a plate number or a list of them (1 = first plate)"
                     ),
-                )),
+                    ))
+                }
             };
             let mut list = Vec::with_capacity(numbers.len());
             for n in numbers {
@@ -432,9 +446,22 @@ impl Trial {
     /// exists. The contacts' footprints are the plate outlines (set when the recording is
     /// loaded); there is no body, so no ZMP.
     pub fn from_c3d(path: &Path) -> Result<Self, TrialError> {
-        let sidecar = sidecar_of(path).map(|p| C3dSidecar::read(&p)).transpose()?;
+        let in_sidecar = |error: TrialError| TrialError::Sidecar {
+            c3d: path.display().to_string(),
+            error: Box::new(error),
+        };
+        let sidecar = sidecar_of(path)
+            .map(|p| C3dSidecar::read(&p))
+            .transpose()
+            .map_err(in_sidecar)?;
         let c3d = C3d::read(path).map_err(|e| c3d_error(path, e))?;
-        Self::from_c3d_data(path, &c3d, sidecar.as_ref())
+        Self::from_c3d_data(path, &c3d, sidecar.as_ref()).map_err(|e| match e {
+            // What the sidecar says (its keys, the plates it names) that does not fit the file.
+            e @ (TrialError::Invalid { .. } | TrialError::Syntax { .. }) if sidecar.is_some() => {
+                in_sidecar(e)
+            }
+            e => e,
+        })
     }
 
     /// [`Trial::from_c3d`] on a C3D file already read (`path` names it and anchors the trial)
