@@ -4,7 +4,7 @@
 #   bash tools/fuzz.sh SECONDS [TARGET ...]     # default: every target, SECONDS each (default 30)
 #
 # Targets (fuzz/fuzz_targets/): c3d, urdf, table, trial, motion, segments, stance, mcap,
-# mjcf, opensim. The machine has one
+# mjcf, opensim, c3d_trial. The machine has one
 # stable Rust toolchain; cargo-fuzz needs nightly flags (-Zsanitizer), which RUSTC_BOOTSTRAP=1
 # unlocks on stable. Seeds come from the project's own files (examples/, tests/data/) and, when
 # present, the public C3D samples in ../shared/data/c3d (read in place, never copied into the
@@ -15,7 +15,7 @@ cd "$(dirname "$0")/.."
 secs="${1:-30}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(c3d urdf table trial motion segments stance mcap mjcf opensim)
+[ ${#targets[@]} -gt 0 ] || targets=(c3d urdf table trial motion segments stance mcap mjcf opensim c3d_trial)
 export RUSTC_BOOTSTRAP=1
 if ! cargo fuzz --version >/dev/null 2>&1; then
   cargo install cargo-fuzz --locked --version 0.13.2 >/dev/null
@@ -42,6 +42,7 @@ done
 printf 'time,base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz,hip\n0,0,0,1,1,0,0,0,0.1\n0.01,0,0,1,1,0,0,0,0.2\n0.02,0,0,1,1,0,0,0,0.25\n' > fuzz/corpus/motion/seed-leg.csv
 seed table tests/bad_inputs/csv/*
 seed opensim tests/bad_inputs/opensim/*
+seed c3d_trial tests/bad_inputs/c3d_trial/* ../shared/data/c3d/*/*.c3d
 
 # Build every target once first (one job: the machine is shared), so the per-target times below
 # are fuzzing only; the build time is printed separately (the CI smoke budget includes it).
