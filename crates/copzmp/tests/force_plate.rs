@@ -312,3 +312,55 @@ proptest! {
         prop_assert!((c.point().coords - mean).norm() < 1e-9);
     }
 }
+
+proptest! {
+    /// The plate surface as a sole frame (`ForcePlate::surface_outline`, the footprint of a
+    /// plates-only trial): its z axis is the surface normal, its origin the surface centre, and
+    /// the outline maps back onto the corners, for plates of any tilt.
+    #[test]
+    fn surface_outline_maps_onto_the_corners(
+        centre in prop::array::uniform3(-2.0..2.0f64),
+        tilt in prop::array::uniform2(-0.5..0.5f64),
+    ) {
+        let normal = Vec3::new(tilt[0], tilt[1], 1.0);
+        let p = tilted_plate(Point3::from(Vec3::from(centre)), normal);
+        let (world_from_surface, outline) = p.surface_outline();
+        prop_assert!((world_from_surface * Vec3::z() - p.surface.normal.into_inner()).norm() < 1e-12);
+        prop_assert!((world_from_surface * Point3::origin() - p.surface.point).norm() < 1e-12);
+        for (c, v) in p.corners.iter().zip(outline) {
+            let back = world_from_surface * Point3::new(v[0], v[1], 0.0);
+            prop_assert!((back - c).norm() < 1e-12, "{back:?} vs {c:?}");
+        }
+    }
+
+    /// The free moment of a contact (`analysis::Pipeline::contact`, column `<c>.free_moment`) is
+    /// the plate's `Tz` (`PlateSample::cop.free_moment`), does not depend on the reference point
+    /// of the wrench, and is the whole moment about the CoP (eq. 7: no tangential part).
+    #[test]
+    fn free_moment_is_the_moment_about_the_cop_along_the_normal(
+        f in prop::array::uniform3(-150.0..150.0f64),
+        fz in 30.0..900.0f64,
+        at in prop::array::uniform2(-0.15..0.15f64),
+        tz in -5.0..5.0f64,
+        q in prop::array::uniform3(-3.0..3.0f64),
+        tilt in prop::array::uniform2(-0.3..0.3f64),
+    ) {
+        let p = tilted_plate(Point3::new(0.3, 0.2, 0.01), Vec3::new(tilt[0], tilt[1], 1.0));
+        let n = p.surface.normal.into_inner();
+        let (world_from_surface, _) = p.surface_outline();
+        let point = world_from_surface * Point3::new(at[0], at[1], 0.0);
+        let force = Vec3::new(f[0], f[1], 0.0) + n * fz;
+        let w = Wrench::new(force, n * tz, point); // the moment about its CoP: τ along n
+        let r = p.lab_from_plate.rotation.inverse();
+        let wc = w.at(p.surface.point);
+        let (fp, mp) = (r * wc.force, r * wc.moment);
+        let sample = p.sample(&[fp.x, fp.y, fp.z, mp.x, mp.y, mp.z], 10.0).unwrap();
+        let plate_tz = sample.cop.unwrap().free_moment;
+        prop_assert!((plate_tz - tz).abs() < 1e-9, "plate Tz {plate_tz} vs {tz}");
+        let pipeline = copzmp::analysis::Pipeline::new(vec![p.surface], 10.0).unwrap();
+        let c = pipeline.contact(0, &Ok(w.at(Point3::from(Vec3::from(q)))));
+        let m = c.free_moment.unwrap();
+        prop_assert!((m - tz).abs() < 1e-9, "free moment {m} vs {tz}");
+        prop_assert!((c.cop.unwrap() - point).norm() < 1e-9);
+    }
+}
