@@ -1,6 +1,7 @@
 //! The trial runner behind `copzmp.analyze` (library `analysis`).
 
 use crate::convert::*;
+use copzmp::analysis::sinks::{ColumnData, ColumnSink};
 use copzmp::analysis::summary::SummaryBuilder;
 use copzmp::analysis::Recording;
 use copzmp::io::trial::Trial;
@@ -10,22 +11,12 @@ use pyo3::types::{PyList, PyTuple};
 
 // Trial runner
 
-/// A column of `analyze`: numbers, or codes (status, phase, terrain, loaded) interned as indices
-/// into the column's own table of strings.
-enum Column {
-    Float(Vec<f64>),
-    Code(Vec<u32>, Vec<String>),
-}
-
-pub(crate) fn is_code_column(name: &str) -> bool {
-    name == "phase" || name == "terrain" || name == "loaded" || name.ends_with("status")
-}
-
-/// Runs a trial file through the library's pipeline (no files written). Each sample's row is the
-/// library's own `analysis::output::write_row` (the CLI's `timeseries.csv` line), split into
-/// columns: numbers are read back exactly (the row holds shortest round-trip floats), an empty
-/// cell is NaN (its status column says why), code columns are interned. Returns `(columns,
-/// summary_json)`, `columns` a list of `(name, values)` or `(name, (indices, table))`.
+/// Runs a trial file through the library's pipeline (no files written), its samples going into
+/// the library's [`ColumnSink`] (one vector per column of `timeseries.csv`, the same column list:
+/// `analysis::sinks::columns`) and its [`SummaryBuilder`] in one pass. Returns `(columns,
+/// summary_json)`, `columns` a list of `(name, values)` (float64, NaN where the CSV cell is empty:
+/// its status column says why) or `(name, (indices, table))` for code columns (status, phase,
+/// terrain, loaded).
 #[pyfunction]
 #[pyo3(signature = (trial, zmp_area=true))]
 pub(crate) fn analyze_trial<'py>(
@@ -51,78 +42,20 @@ pub(crate) fn analyze_trial<'py>(
         .with_origin(recording.start_stamp_ns)
         .with_min_normal_force(spec.min_normal_force);
         summary.set_warnings(recording.warnings.clone());
-        let header = copzmp::analysis::output::header(&names);
-        let col_names: Vec<String> = header.split(',').map(str::to_owned).collect();
-        let mut cols: Vec<Column> = col_names
-            .iter()
-            .map(|c| {
-                if is_code_column(c) {
-                    Column::Code(Vec::with_capacity(n), Vec::new())
-                } else {
-                    Column::Float(Vec::with_capacity(n))
-                }
-            })
-            .collect();
-        let mut line: Vec<u8> = Vec::with_capacity(4096);
-        let run = pipeline.run(&recording, |s, contacts, _| {
-            line.clear();
-            copzmp::analysis::output::write_row(&mut line, s, contacts, &names)
-                .map_err(|e| ("error", e.to_string()))?;
-            let text = std::str::from_utf8(&line).map_err(|e| ("error", e.to_string()))?;
-            let cells = text.trim_end_matches('\n').split(',');
-            let mut count = 0;
-            for (j, (cell, col)) in cells.zip(cols.iter_mut()).enumerate() {
-                count += 1;
-                match col {
-                    Column::Float(v) => v.push(if cell.is_empty() {
-                        f64::NAN
-                    } else {
-                        cell.parse::<f64>().map_err(|_| {
-                            (
-                                "error",
-                                format!(
-                                    "column `{}` of sample {}: {cell:?} is not a number",
-                                    col_names[j], s.index
-                                ),
-                            )
-                        })?
-                    }),
-                    Column::Code(v, table) => {
-                        let k = match table.iter().position(|t| t == cell) {
-                            Some(k) => k,
-                            None => {
-                                table.push(cell.to_owned());
-                                table.len() - 1
-                            }
-                        };
-                        v.push(k as u32);
-                    }
-                }
-            }
-            if count != col_names.len() {
-                return Err((
-                    "error",
-                    format!(
-                        "sample {}: {count} cells for {} columns",
-                        s.index,
-                        col_names.len()
-                    ),
-                ));
-            }
-            summary.add(s, contacts);
-            Ok(())
-        });
-        run?;
+        let mut columns = ColumnSink::new(&names, n);
+        pipeline
+            .run_into(&recording, &mut (&mut columns, &mut summary))
+            .map_err(|e| ("error", e.to_string()))?;
         let summary = summary.finish();
         let json = serde_json::to_string(&summary).map_err(|e| ("error", e.to_string()))?;
-        Ok((col_names, cols, json))
+        Ok((columns.into_columns(), json))
     });
-    let (col_names, cols, json) = result.map_err(|(kind, msg)| copzmp_error(py, kind, msg))?;
+    let (columns, json) = result.map_err(|(kind, msg)| copzmp_error(py, kind, msg))?;
     let list = PyList::empty(py);
-    for (name, col) in col_names.iter().zip(cols) {
+    for (name, col) in columns {
         match col {
-            Column::Float(v) => list.append((name, v.into_pyarray(py)))?,
-            Column::Code(v, table) => list.append((name, (v.into_pyarray(py), table)))?,
+            ColumnData::Numbers(v) => list.append((name, v.into_pyarray(py)))?,
+            ColumnData::Codes(v, table) => list.append((name, (v.into_pyarray(py), table)))?,
         }
     }
     PyTuple::new(py, [list.into_any(), json.into_pyobject(py)?.into_any()])

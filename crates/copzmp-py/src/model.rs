@@ -21,27 +21,18 @@ pub(crate) struct ModelPy {
     model: Model,
 }
 
-/// CSV text of named columns (Rust's shortest round-trip float form; NaN is an empty cell,
-/// which the table reader records as missing).
-pub(crate) fn csv_of_columns(names: &[String], values: &[f64], n: usize) -> String {
-    use std::fmt::Write;
+/// The motion table of `n` rows of named columns stored row-major in `values` (`n × names`),
+/// through `Table::from_columns` (checked as a CSV file would be; NaN is a missing cell).
+pub(crate) fn table_of_rows(
+    names: &[String],
+    values: &[f64],
+    n: usize,
+) -> Result<Table, copzmp::io::table::TableError> {
     let k = names.len();
-    let mut s = String::with_capacity(n * k * 12 + 64);
-    s.push_str(&names.join(","));
-    s.push('\n');
-    for i in 0..n {
-        for j in 0..k {
-            if j > 0 {
-                s.push(',');
-            }
-            let v = values[i * k + j];
-            if v.is_finite() {
-                let _ = write!(s, "{v}");
-            }
-        }
-        s.push('\n');
-    }
-    s
+    let columns = (0..k)
+        .map(|j| (0..n).map(|i| values[i * k + j]).collect())
+        .collect();
+    Table::from_columns("<motion>", names.to_vec(), columns)
 }
 
 #[pymethods]
@@ -148,8 +139,7 @@ impl ModelPy {
         };
         let model = &self.model;
         let result = py.detach(|| {
-            let text = csv_of_columns(&names, data, n);
-            let table = Table::from_reader("<motion>", text.as_bytes()).map_err(|e| chain(&e))?;
+            let table = table_of_rows(&names, data, n).map_err(|e| chain(&e))?;
             let motion = Motion::from_table(model, &table, scheme).map_err(|e| chain(&e))?;
             let series = zmp_series(model, &motion, &options).map_err(|e| chain(&e))?;
             let mut o = Out::default();
