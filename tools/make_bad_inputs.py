@@ -727,6 +727,13 @@ def mcap_cases():
     case("mcap/zero_length_chunk.mcap", "mcap", "Format", "not a valid MCAP file", mcap_file(zero_chunk))
     huge = MAGIC + struct.pack("<BQ", 0x01, 1 << 60)
     case("mcap/huge_record_length.mcap", "mcap", "Format", "not a valid MCAP file", huge + b"\0" * 64)
+    # A record inside a zstd chunk declaring 512 MiB, more than MAX_RECORD_BYTES: refused before
+    # anything is reserved for it (found by fuzzing when the limit was 1 GiB). The zstd frame is one
+    # raw (stored) block: magic, frame header 0 (window 1 KiB), block header (last, raw, size).
+    inner = struct.pack("<BQ", 0x05, 512 << 20) + b"\0" * 16
+    frame = b"\x28\xb5\x2f\xfd\x00\x00" + (1 | len(inner) << 3).to_bytes(3, "little") + inner
+    big = rec(0x06, struct.pack("<QQQI", T0, T0, 1 << 30, 0) + mstr("zstd") + struct.pack("<Q", len(frame)) + frame)
+    case("mcap/huge_compressed_record.mcap", "mcap", "Format", "exceeds limit", mcap_file(big))
     case("mcap/short_payload.mcap", "mcap", "Decode", "message 3",
          bag(js_payload=lambda i, t: joint_state(t, ["hip"], [0.0])[:-6] if i == 3 else joint_state(t, ["hip"], [0.0])))
     case("mcap/position_count.mcap", "mcap", "Decode", "`position` has 0",

@@ -55,9 +55,13 @@ pub const IMU: &str = "sensor_msgs/msg/Imu";
 /// layout is fixed by the type name).
 pub const SCHEMA_ENCODINGS: [&str; 2] = ["ros2msg", "ros2idl"];
 
-/// Largest MCAP record accepted (a chunk or a message): a 4K camera frame is ~25 MB; a hostile
-/// length field is refused before it is buffered.
-pub const MAX_RECORD_BYTES: usize = 1 << 30;
+/// Largest MCAP record accepted (a chunk, compressed or not, or a message inside one): 256 MiB.
+/// rosbag2 writes chunks of a few MiB and a 4K camera frame is ~25 MB. A larger length field is
+/// refused (an error naming the file) before anything is buffered for it. This is also the most
+/// the reader may reserve for a record of a compressed chunk before it finds the chunk's data
+/// short: the MCAP decoder reserves a record's declared length when it starts decompressing it
+/// (found by fuzzing: with the former 1 GiB limit a 3 kB file reserved 1 GiB).
+pub const MAX_RECORD_BYTES: usize = 1 << 28;
 
 /// Bytes handed to the MCAP reader per read call.
 const READ_BLOCK: usize = 1 << 20;
