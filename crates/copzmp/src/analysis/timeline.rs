@@ -229,9 +229,16 @@ impl Timeline {
             time: Vec::with_capacity(frames),
             phase: Vec::with_capacity(frames),
             loaded: Vec::with_capacity(frames),
-            series: vec![Series::with_capacity(frames, envelope); NS],
-            contact_force: vec![Series::with_capacity(frames, envelope); k],
-            contact_cop: vec![(Vec::with_capacity(frames), Vec::with_capacity(frames)); k],
+            // Built one by one: `vec![x; n]` clones, and a clone does not keep the capacity.
+            series: (0..NS)
+                .map(|_| Series::with_capacity(frames, envelope))
+                .collect(),
+            contact_force: (0..k)
+                .map(|_| Series::with_capacity(frames, envelope))
+                .collect(),
+            contact_cop: (0..k)
+                .map(|_| (Vec::with_capacity(frames), Vec::with_capacity(frames)))
+                .collect(),
             feet: (0..k)
                 .map(|i| Vec::with_capacity(frames * 2 * foot(i).len()))
                 .collect(),
