@@ -394,7 +394,8 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                     ));
                 }
                 // Each layer adds its context once (issue 19).
-                if let Some(clause) = repeated_clause(&message) {
+                // (A C3D read with warnings lists them joined by ` | `: each is one message.)
+                if let Some(clause) = message.split(" | ").find_map(repeated_clause) {
                     failures.push(format!("{name}: message `{message}` says `{clause}` twice"));
                 }
                 // Names from the file are printed escaped: no raw control characters (the line breaks of

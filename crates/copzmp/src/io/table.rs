@@ -538,7 +538,11 @@ mod tests {
         ));
         assert!(matches!(
             t(vec!["a", "b"], vec![vec![1.0], vec![]]),
-            Err(TableError::RaggedRow { line: 2, .. })
+            Err(TableError::BadHeader { index: 1, .. })
+        ));
+        assert!(matches!(
+            t(vec!["a", "b"], vec![vec![1.0]]),
+            Err(TableError::BadHeader { index: 1, .. })
         ));
         assert!(matches!(
             t(vec!["a"], vec![vec![0.0, f64::INFINITY]]),
