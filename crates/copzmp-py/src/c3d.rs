@@ -111,8 +111,7 @@ pub(crate) fn read_c3d_plates<'py>(
         let plates: Vec<(Vec<f64>, [f64; 3], [f64; 3])> = series
             .plates
             .iter()
-            .enumerate()
-            .map(|(_, p)| match p.usable() {
+            .map(|p| match p.usable() {
                 // Corners in metres (the plate's length unit), normal toward the subject, the
                 // surface centre in metres.
                 Some(plate) => (

@@ -40,12 +40,9 @@ fn read_mcap<'py>(
                 bag::JOINT_STATE => Want::JointStates,
                 bag::WRENCH_STAMPED => Want::Wrench,
                 bag::IMU => Want::Imu,
-                // A missing topic or an unknown type is reported by read_topics, naming it.
-                bag::POSE_STAMPED
-                | bag::ODOMETRY
-                | bag::TRANSFORM_STAMPED
-                | bag::TF_MESSAGE
-                | _ => Want::Pose {
+                // POSE_STAMPED, ODOMETRY, TRANSFORM_STAMPED, TF_MESSAGE; a missing topic or an
+                // unknown type is reported by read_topics, naming it.
+                _ => Want::Pose {
                     child_frame: frames.get(t).cloned(),
                 },
             };
