@@ -39,7 +39,8 @@ pub struct C3dEvent {
     pub context: String,
     /// Description; empty when not given.
     pub description: String,
-    /// Time as stored, s (see the [module documentation](self) for its clock).
+    /// Time as stored, s (the clock of the `EVENT` group or of the header event section:
+    /// docs/formats.md, "Gait events").
     pub stored_time: f64,
     /// Time on the crate's clock (the series' `time` column), s.
     pub time: f64,
