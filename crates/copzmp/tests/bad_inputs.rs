@@ -393,8 +393,8 @@ fn every_bad_input_is_a_clear_error_fast_and_bounded() {
                         "{name}: message `{message}` does not name the file"
                     ));
                 }
-                // Each layer adds its context once (issue 19); several warnings joined by ` | `
-                // are separate messages (two plates may have the same defect).
+                // Each layer adds its context once (issue 19).
+                // (A C3D read with warnings lists them joined by ` | `: each is one message.)
                 if let Some(clause) = message.split(" | ").find_map(repeated_clause) {
                     failures.push(format!("{name}: message `{message}` says `{clause}` twice"));
                 }
