@@ -300,7 +300,9 @@ fn no_bare_nan(csv: &Csv) {
                     "agreement.status".to_owned()
                 } else if !name.contains('.') {
                     format!("{name}.status") // margin, zmp_area_margin
-                } else if name.ends_with(".normal_force") && !name.starts_with("cop.") {
+                } else if (name.ends_with(".normal_force") && !name.starts_with("cop."))
+                    || name.ends_with(".free_moment")
+                {
                     format!("{prefix}.cop.status")
                 } else {
                     format!("{prefix}.status")
