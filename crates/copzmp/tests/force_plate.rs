@@ -349,7 +349,8 @@ proptest! {
         let n = p.surface.normal.into_inner();
         let (world_from_surface, _) = p.surface_outline();
         let point = world_from_surface * Point3::new(at[0], at[1], 0.0);
-        let force = Vec3::new(f[0], f[1], 0.0) + n * fz;
+        let v = Vec3::new(f[0], f[1], f[2]);
+        let force = (v - n * v.dot(&n)) + n * fz; // friction in the surface, normal force fz
         let w = Wrench::new(force, n * tz, point); // the moment about its CoP: τ along n
         let r = p.lab_from_plate.rotation.inverse();
         let wc = w.at(p.surface.point);
