@@ -734,6 +734,9 @@ def mcap_cases():
     frame = b"\x28\xb5\x2f\xfd\x00\x00" + (1 | len(inner) << 3).to_bytes(3, "little") + inner
     big = rec(0x06, struct.pack("<QQQI", T0, T0, 1 << 30, 0) + mstr("zstd") + struct.pack("<Q", len(frame)) + frame)
     case("mcap/huge_compressed_record.mcap", "mcap", "Format", "exceeds limit", mcap_file(big))
+    # A channel whose topic declares 4 GB (mcap::parse_record reserved it: found by fuzzing).
+    hostile = rec(0x04, struct.pack("<HH", 1, 0) + struct.pack("<I", 0xFFFFFFF0) + b"/joint_states")
+    case("mcap/hostile_string_length.mcap", "mcap", "BadRecord", "topic runs past the record", mcap_file(hostile))
     case("mcap/short_payload.mcap", "mcap", "Decode", "message 3",
          bag(js_payload=lambda i, t: joint_state(t, ["hip"], [0.0])[:-6] if i == 3 else joint_state(t, ["hip"], [0.0])))
     case("mcap/position_count.mcap", "mcap", "Decode", "`position` has 0",

@@ -24,7 +24,6 @@ use std::collections::HashMap;
 use std::io::Read;
 use std::path::Path;
 
-use mcap::records::Record;
 use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
 use crate::algorithms::differentiate::Scheme;
@@ -86,6 +85,16 @@ pub enum McapReadError {
         file: String,
         /// What the MCAP reader said.
         error: mcap::McapError,
+    },
+    /// A Schema, Channel or Message record whose fields do not fit in it.
+    #[error("{file}: not a valid MCAP file: a {record} record: {problem}")]
+    BadRecord {
+        /// File name.
+        file: String,
+        /// The record type.
+        record: &'static str,
+        /// What does not fit.
+        problem: &'static str,
     },
     /// A requested topic is not in the bag.
     #[error("{file}: no topic `{topic}` (topics: {})", if available.is_empty() { "none".to_owned() } else { available.join(", ") })]
@@ -243,52 +252,138 @@ fn stream<R: Read>(
                 };
                 linear.notify_read(n);
             }
-            LinearReadEvent::Record { opcode, data } => {
-                match mcap::parse_record(opcode, data).map_err(format)? {
-                    Record::Schema { header, .. } => {
-                        schemas.insert(
-                            header.id,
-                            SchemaEntry {
-                                name: header.name,
-                                encoding: header.encoding,
-                            },
-                        );
+            // Only the three records the reader needs are decoded, by [`Fields`] (every length
+            // checked against the record's own bytes before anything is read or allocated):
+            // `mcap::parse_record` reserves a string's declared length first, so a 60-byte
+            // record could ask for gigabytes (found by fuzzing, a MetadataIndex record).
+            LinearReadEvent::Record { opcode, data } => match opcode {
+                OP_SCHEMA => {
+                    let bad = |problem| bad_record(file, "Schema", problem);
+                    let mut f = Fields::new(data);
+                    let id = f.u16().ok_or_else(|| bad("no id"))?;
+                    let name = f.string().ok_or_else(|| bad("its name runs past the record"))?;
+                    let encoding = f
+                        .string()
+                        .ok_or_else(|| bad("its encoding runs past the record"))?;
+                    if id == 0 {
+                        return Err(bad("id 0 (reserved for \"no schema\")"));
                     }
-                    Record::Channel(c) => {
-                        channels.insert(
-                            c.id,
-                            ChannelEntry {
-                                topic: c.topic,
-                                schema_id: c.schema_id,
-                                message_encoding: c.message_encoding,
-                            },
-                        );
-                    }
-                    Record::Message { header, data } => {
-                        let Some(channel) = channels.get(&header.channel_id) else {
-                            return Err(format(mcap::McapError::UnknownChannel(
-                                header.sequence,
-                                header.channel_id,
-                            )));
-                        };
-                        let schema = if channel.schema_id == 0 {
-                            None
-                        } else {
-                            schemas.get(&channel.schema_id)
-                        };
-                        on_message(MessageEvent {
-                            channel,
-                            schema,
-                            log_time: header.log_time,
-                            data: &data,
-                        })?;
-                    }
-                    _ => {}
+                    schemas.insert(
+                        id,
+                        SchemaEntry {
+                            name: name.to_owned(),
+                            encoding: encoding.to_owned(),
+                        },
+                    );
                 }
-            }
+                OP_CHANNEL => {
+                    let bad = |problem| bad_record(file, "Channel", problem);
+                    let mut f = Fields::new(data);
+                    let (Some(id), Some(schema_id)) = (f.u16(), f.u16()) else {
+                        return Err(bad("no id or schema id"));
+                    };
+                    let topic = f.string().ok_or_else(|| bad("its topic runs past the record"))?;
+                    let encoding = f
+                        .string()
+                        .ok_or_else(|| bad("its message encoding runs past the record"))?;
+                    channels.insert(
+                        id,
+                        ChannelEntry {
+                            topic: topic.to_owned(),
+                            schema_id,
+                            message_encoding: encoding.to_owned(),
+                        },
+                    );
+                }
+                OP_MESSAGE => {
+                    let mut f = Fields::new(data);
+                    let (Some(channel_id), Some(sequence), Some(log_time), Some(_publish)) =
+                        (f.u16(), f.u32(), f.u64(), f.u64())
+                    else {
+                        return Err(bad_record(file, "Message", "shorter than its header"));
+                    };
+                    let Some(channel) = channels.get(&channel_id) else {
+                        return Err(format(mcap::McapError::UnknownChannel(
+                            sequence, channel_id,
+                        )));
+                    };
+                    let schema = if channel.schema_id == 0 {
+                        None
+                    } else {
+                        schemas.get(&channel.schema_id)
+                    };
+                    on_message(MessageEvent {
+                        channel,
+                        schema,
+                        log_time,
+                        data: f.rest(),
+                    })?;
+                }
+                _ => {}
+            },
         }
     }
     Ok(())
+}
+
+/// MCAP opcodes of the records the reader decodes (MCAP specification, "Records").
+const OP_SCHEMA: u8 = 0x03;
+const OP_CHANNEL: u8 = 0x04;
+const OP_MESSAGE: u8 = 0x05;
+
+fn bad_record(file: &str, record: &'static str, problem: &'static str) -> McapReadError {
+    McapReadError::BadRecord {
+        file: file.to_owned(),
+        record,
+        problem,
+    }
+}
+
+/// Little-endian fields of one record (MCAP: integers little endian, a string is a `u32` byte
+/// length then UTF-8 bytes); each read is checked against the bytes left, nothing is allocated.
+struct Fields<'a> {
+    data: &'a [u8],
+}
+
+impl<'a> Fields<'a> {
+    fn new(data: &'a [u8]) -> Self {
+        Self { data }
+    }
+
+    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
+        if n > self.data.len() {
+            return None;
+        }
+        let (head, rest) = self.data.split_at(n);
+        self.data = rest;
+        Some(head)
+    }
+
+    fn array<const N: usize>(&mut self) -> Option<[u8; N]> {
+        self.take(N).and_then(|b| b.try_into().ok())
+    }
+
+    fn u16(&mut self) -> Option<u16> {
+        self.array().map(u16::from_le_bytes)
+    }
+
+    fn u32(&mut self) -> Option<u32> {
+        self.array().map(u32::from_le_bytes)
+    }
+
+    fn u64(&mut self) -> Option<u64> {
+        self.array().map(u64::from_le_bytes)
+    }
+
+    /// A string; `None` when its length runs past the record or it is not UTF-8.
+    fn string(&mut self) -> Option<&'a str> {
+        let n = usize::try_from(self.u32()?).ok()?;
+        std::str::from_utf8(self.take(n)?).ok()
+    }
+
+    fn rest(self) -> &'a [u8] {
+        self.data
+    }
 }
 
 fn open(path: &Path) -> Result<(String, std::io::BufReader<std::fs::File>), McapReadError> {
@@ -1465,5 +1560,45 @@ mod tests {
         );
         let e = info_from("empty.mcap", &b""[..]).unwrap_err();
         assert!(e.to_string().contains("empty.mcap"), "{e}");
+    }
+
+    /// An MCAP file of the given data records (header, data end without CRC, footer).
+    fn bag_of(records: &[u8]) -> Vec<u8> {
+        let rec = |op: u8, body: &[u8]| {
+            let mut r = vec![op];
+            r.extend_from_slice(&(body.len() as u64).to_le_bytes());
+            r.extend_from_slice(body);
+            r
+        };
+        let s = |t: &str| [&(t.len() as u32).to_le_bytes()[..], t.as_bytes()].concat();
+        let mut out = b"\x89MCAP0\r\n".to_vec();
+        out.extend(rec(0x01, &[s("ros2"), s("test")].concat()));
+        out.extend_from_slice(records);
+        out.extend(rec(0x0F, &0u32.to_le_bytes()));
+        out.extend(rec(0x02, &[0u8; 20]));
+        out.extend_from_slice(b"\x89MCAP0\r\n");
+        out
+    }
+
+    /// The fuzz finding: a record whose string declares 4 GB (here a MetadataIndex, which the
+    /// reader does not need) is read past without allocating; in a record the reader needs it
+    /// is an error naming the record.
+    #[test]
+    fn a_hostile_string_length_allocates_nothing() {
+        let mut index = vec![0x0Du8];
+        let body = [&[0u8; 16][..], &0xFFFF_FF00u32.to_le_bytes()[..], b"m"].concat();
+        index.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        index.extend_from_slice(&body);
+        let info = info_from("index.mcap", &bag_of(&index)[..]).unwrap();
+        assert!(info.topics.is_empty());
+        let mut channel = vec![0x04u8];
+        let body = [&[1u8, 0, 0, 0][..], &0xFFFF_FFF0u32.to_le_bytes()[..], b"/t"].concat();
+        channel.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        channel.extend_from_slice(&body);
+        let e = info_from("channel.mcap", &bag_of(&channel)[..]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "channel.mcap: not a valid MCAP file: a Channel record: its topic runs past the record"
+        );
     }
 }
