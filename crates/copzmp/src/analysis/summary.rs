@@ -558,8 +558,13 @@ impl Summary {
         if let Some(ns) = self.start_stamp_ns {
             let _ = writeln!(out, "  time 0 = stamp {ns} ns (ROS 2 bag)");
         }
-        for w in &self.warnings {
-            let _ = writeln!(out, "  warning [{}] {w}", w.code);
+        if !self.warnings.is_empty() {
+            // Each is printed once, on standard error, by the CLI (`warning: …`).
+            let _ = writeln!(
+                out,
+                "  {} input warnings (in summary.json)",
+                self.warnings.len()
+            );
         }
         let p = &self.phases;
         let _ = writeln!(
