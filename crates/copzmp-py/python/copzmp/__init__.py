@@ -307,9 +307,28 @@ class Model:
         self._inner = inner
 
     @classmethod
-    def from_urdf(cls, path: Union[str, "_os.PathLike[str]"], floating_base: bool = True) -> "Model":
-        """Loads a URDF file (``floating_base=False`` fixes the root link to the world)."""
-        return cls(_copzmp.ModelPy.from_urdf(_os.fspath(path), bool(floating_base)))
+    def from_urdf(
+        cls,
+        path: Union[str, "_os.PathLike[str]"],
+        floating_base: bool = True,
+        strict_inertia: bool = False,
+    ) -> "Model":
+        """Loads a URDF file (``floating_base=False`` fixes the root link to the world). Doubtful
+        inertias (a negative principal moment, the triangle inequality broken) load with one
+        warning per link (``Model.warnings``); ``strict_inertia=True`` refuses them
+        (``CopzmpFileError`` naming the file, line and link)."""
+        return cls(_copzmp.ModelPy.from_urdf(_os.fspath(path), bool(floating_base), bool(strict_inertia)))
+
+    @classmethod
+    def from_mjcf(cls, path: Union[str, "_os.PathLike[str]"]) -> "Model":
+        """Loads an MJCF (MuJoCo XML) file; the base is the model's own (floating with a free
+        joint). Motions may then be given as MuJoCo's ``qpos*``, ``qvel*``, ``qacc*`` columns."""
+        return cls(_copzmp.ModelPy.from_mjcf(_os.fspath(path)))
+
+    warnings = property(
+        lambda self: self._inner.warnings,
+        doc="What the URDF reader found doubtful but loaded (one message per link).",
+    )
 
     name = property(lambda self: self._inner.name, doc="Model name.")
     total_mass = property(lambda self: self._inner.total_mass, doc="Total mass, kg.")
