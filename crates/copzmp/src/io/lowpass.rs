@@ -100,6 +100,33 @@ impl Table {
         cutoff_hz: f64,
         skip: impl Fn(&str) -> bool,
     ) -> Result<(), TableFilterError> {
+        let ti = self.index_of(time_column);
+        let columns: Vec<usize> = (0..self.names().len())
+            .filter(|&c| Some(c) != ti && !skip(&self.names()[c]))
+            .collect();
+        self.lowpass_column_indices(time_column, order, cutoff_hz, &columns)
+    }
+
+    /// Filters the columns of index `columns` in place (as [`Table::lowpass_columns`]; the
+    /// time column is never filtered, even if listed). The filter is designed once, at the rate
+    /// of `time_column`, which must be uniform ([`uniform_rate`]); one buffer per column is
+    /// allocated by the filter, none per sample.
+    ///
+    /// ```
+    /// use copzmp::io::table::Table;
+    /// let csv = (0..100).map(|k| format!("{},{},{}\n", k as f64 / 100.0, (k % 2) as f64, (k % 2) as f64)).collect::<String>();
+    /// let mut t = Table::from_reader("x.csv", format!("time,x,x\n{csv}").as_bytes()).unwrap();
+    /// t.lowpass_column_indices("time", 2, 5.0, &[2]).unwrap();
+    /// assert_eq!(t.column_at(1).unwrap()[50], 0.0); // the first `x` untouched
+    /// assert!((t.column_at(2).unwrap()[50] - 0.5).abs() < 0.05);
+    /// ```
+    pub fn lowpass_column_indices(
+        &mut self,
+        time_column: &str,
+        order: usize,
+        cutoff_hz: f64,
+        columns: &[usize],
+    ) -> Result<(), TableFilterError> {
         let file = self.file().to_string();
         let time_err = |problem: String| TableFilterError::TimeBase {
             file: file.clone(),
@@ -119,9 +146,8 @@ impl Table {
                 source,
             }
         })?;
-        let names: Vec<String> = self.names().to_vec();
-        for (c, name) in names.iter().enumerate() {
-            if c == ti || skip(name) {
+        for &c in columns {
+            if c == ti {
                 continue;
             }
             let result = match self.column_at_mut(c) {
@@ -136,7 +162,7 @@ impl Table {
                 return Err(TableFilterError::Column {
                     file,
                     line,
-                    column: name.clone(),
+                    column: self.names().get(c).cloned().unwrap_or_default(),
                     source,
                 });
             }

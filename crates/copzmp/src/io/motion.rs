@@ -710,7 +710,7 @@ pub fn mujoco_layout(model: &Model) -> Vec<MujocoCoordinate> {
 }
 
 /// Rewrites a motion in MuJoCo's vectors (`time, qpos0…, qvel0…, qacc0…`) as named columns.
-fn mujoco_vectors_to_named(model: &Model, table: &Table) -> Result<Table, MotionError> {
+pub(crate) fn mujoco_vectors_to_named(model: &Model, table: &Table) -> Result<Table, MotionError> {
     let file = table.file().to_owned();
     let layout = mujoco_layout(model);
     let nq: usize = layout.iter().map(|c| c.sizes().0).sum();

@@ -28,7 +28,8 @@ pub struct CenterOfMass {
 }
 
 impl CenterOfMass {
-    /// The CoM columns of `file`, total mass `mass` (kg).
+    /// The CoM columns of `file`, total mass `mass` (kg); with `[body] lowpass_hz` every column
+    /// read is low-pass filtered ([`LoadContext::lowpass_columns`]).
     pub(crate) fn load(
         file: &Path,
         mass: f64,
@@ -46,6 +47,9 @@ impl CenterOfMass {
         } else {
             None
         };
+        let mut read: Vec<usize> = com.iter().chain(&acceleration).copied().collect();
+        read.extend(angular_momentum_rate.iter().flatten());
+        cx.lowpass_columns(table, &read, cx.trial.motion_lowpass_hz, "body.lowpass_hz")?;
         Ok(Self {
             table,
             com,

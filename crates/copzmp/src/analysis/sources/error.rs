@@ -130,6 +130,33 @@ pub enum AnalysisError {
         /// The tolerance, m ([`SURFACE_TOLERANCE`](super::SURFACE_TOLERANCE)).
         tolerance: f64,
     },
+    /// A `lowpass_hz` cannot be applied: a cut-off at or above the Nyquist frequency, a
+    /// non-uniform time base, a file too short for the edge padding, a missing cell.
+    #[error("{file}: `{key}` = {hz} Hz: {problem}")]
+    Lowpass {
+        /// The trial file.
+        file: String,
+        /// The key, e.g. `contact[0].sensor.lowpass_hz`, `motion.lowpass_hz`.
+        key: String,
+        /// The cut-off, Hz.
+        hz: f64,
+        /// Why, naming the data file (and its line and column where one is at fault).
+        problem: String,
+    },
+    /// A column read by two sources (two contacts, or a contact and the `[body]`) with
+    /// different `lowpass_hz`: one column cannot be both.
+    #[error("{file}: column `{column}` of {data_file} is read with {first} and with {second}: give both the same cut-off (or use separate columns)", first = .readers[0], second = .readers[1])]
+    SharedColumnCutoff {
+        /// The trial file.
+        file: String,
+        /// The data file.
+        data_file: String,
+        /// The column.
+        column: String,
+        /// The two readers' keys and cut-offs, first read first:
+        /// `` `contact[0].sensor.lowpass_hz` = 6 Hz `` (`none` without one).
+        readers: Box<[String; 2]>,
+    },
     /// The trial was not analysed: the batch run was interrupted (SIGINT, SIGTERM) before it
     /// started (`summaries.csv` marks it `interrupted`).
     #[error("not analysed: the run was interrupted by signal {signal} before this trial started")]

@@ -24,7 +24,9 @@ pub struct ForcePlate {
 }
 
 impl ForcePlate {
-    /// Plate `plate` (0-based) of C3D file `file`, for contact `i`.
+    /// Plate `plate` (0-based) of C3D file `file`, for contact `i`; with its `lowpass_hz`, the
+    /// plate channels are filtered at the analog rate before the series is computed
+    /// ([`LoadContext::c3d`]).
     pub(crate) fn load(
         i: usize,
         file: &Path,
@@ -33,7 +35,8 @@ impl ForcePlate {
         cx: &mut LoadContext<'_>,
     ) -> Result<Self, AnalysisError> {
         let trial_file = cx.trial_file.clone();
-        let series = cx.c3d(file, sign)?;
+        let (hz, key) = cx.contact_lowpass(i);
+        let series = cx.c3d(file, sign, hz, &key)?;
         if plate >= series.plates.len() || series.is_empty() {
             return Err(AnalysisError::NoSuchPlate {
                 file: trial_file,

@@ -28,7 +28,9 @@ impl ForceTorque {
     /// The sensor of contact `i`: its columns, its model frame `link`, its bias and the point
     /// mass below it (`mass_below` kg at `com_below`, sensor frame; none when 0). With `topic`,
     /// the columns are that topic of the ROS 2 bag `file`, resampled onto the bag motion's
-    /// timeline, and an empty `link` is the messages' `header.frame_id`.
+    /// timeline, and an empty `link` is the messages' `header.frame_id`. With the contact's
+    /// `lowpass_hz` the six columns are low-pass filtered ([`LoadContext::lowpass_columns`];
+    /// a bag topic after its resampling, at the bag motion's rate).
     #[allow(clippy::too_many_arguments)] // the fields of the trial's `[contact.sensor]`
     pub(crate) fn load(
         i: usize,
@@ -63,6 +65,8 @@ impl ForceTorque {
             }
         };
         let columns = cx.columns(table, prefix, ["fx", "fy", "fz", "tx", "ty", "tz"])?;
+        let (hz, key) = cx.contact_lowpass(i);
+        cx.lowpass_columns(table, &columns, hz, &key)?;
         let mut sensor = FtSensor::new(Pose::identity()).with_bias(FtReading::from_array(bias));
         if mass_below > 0.0 {
             sensor = sensor

@@ -23,8 +23,10 @@ pub struct LoadCells {
 }
 
 impl LoadCells {
-    /// The cells at `cells` (sole frame, m) with `axes` (1 or 3) force components each.
+    /// The cells of contact `i` at `cells` (sole frame, m) with `axes` (1 or 3) force
+    /// components each, low-pass filtered with its `lowpass_hz` ([`LoadContext::lowpass_columns`]).
     pub(crate) fn load(
+        i: usize,
         file: &Path,
         prefix: &str,
         cells: &[[f64; 3]],
@@ -40,6 +42,8 @@ impl LoadCells {
                 columns.push(cx.column(table, &format!("{prefix}.f{k}"))?);
             }
         }
+        let (hz, key) = cx.contact_lowpass(i);
+        cx.lowpass_columns(table, &columns, hz, &key)?;
         Ok(Self {
             table,
             columns,

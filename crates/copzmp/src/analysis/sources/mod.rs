@@ -47,6 +47,7 @@ pub use world_wrench::WorldWrench;
 
 use super::Status;
 use crate::algorithms::kinematics::Kinematics;
+use crate::algorithms::lowpass::DEFAULT_ORDER;
 use crate::contact::ft_sensor::FootMotion;
 use crate::io::c3d::{ForcePlateSeries, PlateSign};
 use crate::io::motion::Motion;
@@ -171,11 +172,24 @@ pub struct LoadContext<'a> {
     pub trial_file: String,
     tables: Vec<(PathBuf, Table)>,
     model: Option<(Model, String)>,
-    c3ds: Vec<((PathBuf, PlateSign), ForcePlateSeries)>,
-    /// Warnings of the files read so far (C3D), once per file.
+    /// C3D force-plate series per (file, plate sign, `lowpass_hz` bits: 0 unfiltered).
+    c3ds: Vec<((PathBuf, PlateSign, u64), ForcePlateSeries)>,
+    /// Every table column a source reads, with the cut-off it was filtered with and the
+    /// trial key of its reader ([`LoadContext::lowpass_columns`]).
+    filtered: Vec<FilteredColumn>,
     /// A ROS 2 bag motion and its F/T tables ([`bag`]).
     bag: Option<bag::BagRead>,
+    /// Warnings of the files read so far (C3D), once per file.
     pub(crate) warnings: Vec<crate::analysis::summary::InputWarning>,
+}
+
+/// A table column read by a source: which, with what cut-off, by which trial section.
+#[derive(Debug, Clone)]
+struct FilteredColumn {
+    table: usize,
+    column: usize,
+    lowpass_hz: Option<f64>,
+    reader: String,
 }
 
 impl<'a> LoadContext<'a> {
@@ -186,6 +200,7 @@ impl<'a> LoadContext<'a> {
             tables: Vec::new(),
             model,
             c3ds: Vec::new(),
+            filtered: Vec::new(),
             bag: None,
             warnings: Vec::new(),
         }
@@ -295,17 +310,23 @@ impl<'a> LoadContext<'a> {
         })
     }
 
-    /// The force-plate series of C3D file `path` with plate sign `sign`, read once; its warnings
-    /// are recorded (for `summary.json`).
+    /// The force-plate series of C3D file `path` with plate sign `sign`, read once per
+    /// (file, sign, cut-off); its warnings are recorded once per file (for `summary.json`).
+    /// With `lowpass_hz` (trial key `key`), every plate channel is low-pass filtered at the
+    /// analog rate before the series is computed ([`crate::io::c3d::C3d::lowpass_plate_channels`],
+    /// order [`DEFAULT_ORDER`] per pass).
     pub fn c3d(
         &mut self,
         path: &Path,
         sign: PlateSign,
+        lowpass_hz: Option<f64>,
+        key: &str,
     ) -> Result<&ForcePlateSeries, AnalysisError> {
+        let bits = lowpass_hz.map_or(0, f64::to_bits);
         let index = match self
             .c3ds
             .iter()
-            .position(|(p, _)| p.0 == path && p.1 == sign)
+            .position(|(p, _)| p.0 == path && p.1 == sign && p.2 == bits)
         {
             Some(k) => k,
             None => {
@@ -313,8 +334,17 @@ impl<'a> LoadContext<'a> {
                     file: path.display().to_string(),
                     error,
                 };
-                let series = crate::io::c3d::C3d::read(path)
-                    .map_err(c3d_err)?
+                let mut file = crate::io::c3d::C3d::read(path).map_err(c3d_err)?;
+                if let Some(hz) = lowpass_hz {
+                    file.lowpass_plate_channels(DEFAULT_ORDER, hz)
+                        .map_err(|e| AnalysisError::Lowpass {
+                            file: self.trial_file.clone(),
+                            key: key.to_owned(),
+                            hz,
+                            problem: format!("{}: {e}", path.display()),
+                        })?;
+                }
+                let series = file
                     .force_plate_series(&crate::io::c3d::PlateOptions {
                         sign,
                         ..crate::io::c3d::PlateOptions::default()
@@ -329,16 +359,96 @@ impl<'a> LoadContext<'a> {
                         }
                     }));
                 }
-                self.c3ds.push(((path.to_path_buf(), sign), series));
+                self.c3ds.push(((path.to_path_buf(), sign, bits), series));
                 self.c3ds.len() - 1
             }
         };
         Ok(&self.c3ds[index].1)
     }
 
+    /// The `lowpass_hz` of contact `i` and its trial key.
+    pub fn contact_lowpass(&self, i: usize) -> (Option<f64>, String) {
+        (
+            self.trial.contacts.get(i).and_then(|c| c.lowpass_hz),
+            format!("contact[{i}].sensor.lowpass_hz"),
+        )
+    }
+
+    /// Low-pass filters `columns` of table `table` in place with cut-off `lowpass_hz` (none:
+    /// left as read), for the reader whose trial key is `key` (`contact[0].sensor.lowpass_hz`,
+    /// `body.lowpass_hz`): zero-lag Butterworth of order [`DEFAULT_ORDER`] per pass at the
+    /// table's sample rate (its `time` must be uniform, [`crate::io::lowpass::uniform_rate`]).
+    /// Every column a source reads comes through here, once: a column another reader already
+    /// took with another cut-off (or none) is [`AnalysisError::SharedColumnCutoff`], naming
+    /// both keys; with the same cut-off it is filtered once.
+    pub fn lowpass_columns(
+        &mut self,
+        table: usize,
+        columns: &[usize],
+        lowpass_hz: Option<f64>,
+        key: &str,
+    ) -> Result<(), AnalysisError> {
+        let mut todo: Vec<usize> = Vec::with_capacity(columns.len());
+        for &column in columns {
+            match self
+                .filtered
+                .iter()
+                .find(|f| f.table == table && f.column == column)
+            {
+                Some(f) if f.lowpass_hz == lowpass_hz => {}
+                Some(f) => {
+                    let t = &self.tables[table].1;
+                    return Err(AnalysisError::SharedColumnCutoff {
+                        file: self.trial_file.clone(),
+                        data_file: t.file().to_owned(),
+                        column: t.names().get(column).cloned().unwrap_or_default(),
+                        readers: Box::new([
+                            describe_cutoff(&f.reader, f.lowpass_hz),
+                            describe_cutoff(key, lowpass_hz),
+                        ]),
+                    });
+                }
+                None => {
+                    self.filtered.push(FilteredColumn {
+                        table,
+                        column,
+                        lowpass_hz,
+                        reader: key.to_owned(),
+                    });
+                    if !todo.contains(&column) {
+                        todo.push(column);
+                    }
+                }
+            }
+        }
+        let Some(hz) = lowpass_hz else {
+            return Ok(());
+        };
+        if todo.is_empty() {
+            return Ok(());
+        }
+        self.tables[table]
+            .1
+            .lowpass_column_indices("time", DEFAULT_ORDER, hz, &todo)
+            .map_err(|e| AnalysisError::Lowpass {
+                file: self.trial_file.clone(),
+                key: key.to_owned(),
+                hz,
+                problem: e.to_string(),
+            })
+    }
+
     /// Takes the URDF model (for the body source).
     fn take_model(&mut self) -> Option<(Model, String)> {
         self.model.take()
+    }
+}
+
+/// `` `key` = 6 Hz `` or `` `key` = none ``, for errors.
+fn describe_cutoff(key: &str, hz: Option<f64>) -> String {
+    match hz {
+        Some(f) => format!("`{key}` = {f} Hz"),
+        None => format!("`{key}` = none"),
     }
 }
 
@@ -349,7 +459,9 @@ pub fn contact_source(
     cx: &mut LoadContext<'_>,
 ) -> Result<Box<dyn ContactSource>, AnalysisError> {
     Ok(match spec {
-        SensorSpec::WorldWrench { file, prefix } => Box::new(WorldWrench::load(file, prefix, cx)?),
+        SensorSpec::WorldWrench { file, prefix } => {
+            Box::new(WorldWrench::load(i, file, prefix, cx)?)
+        }
         SensorSpec::ForceTorque {
             file,
             prefix,
@@ -374,12 +486,12 @@ pub fn contact_source(
             prefix,
             cells,
             axes,
-        } => Box::new(LoadCells::load(file, prefix, cells, *axes, cx)?),
+        } => Box::new(LoadCells::load(i, file, prefix, cells, *axes, cx)?),
         SensorSpec::ForcePlate { file, plate, sign } => {
             Box::new(ForcePlate::load(i, file, *plate, *sign, cx)?)
         }
         SensorSpec::OpenSimGrf { file, prefix, axes } => {
-            Box::new(OpenSimGrf::load(file, prefix, *axes)?)
+            Box::new(OpenSimGrf::load(i, file, prefix, *axes, cx)?)
         }
         other => {
             return Err(AnalysisError::Unsupported {

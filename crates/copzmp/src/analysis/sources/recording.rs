@@ -65,8 +65,10 @@ pub struct Workspace {
 }
 
 impl Recording {
-    /// Reads every file of `trial`, checks columns, times and values, and returns the
-    /// recording. Errors name the file and line/column or key.
+    /// Reads every file of `trial`, checks columns, times and values, low-pass filters the
+    /// sensor channels and motion columns the trial asks for (`lowpass_hz`, at load time: the
+    /// per-sample path reads filtered tables), and returns the recording. Errors name the file
+    /// and line/column or key.
     pub fn load(trial: &Trial) -> Result<Self, AnalysisError> {
         let model = match &trial.body {
             Some(BodySpec::Urdf {
@@ -105,6 +107,15 @@ impl Recording {
                         })
                         .collect()
                 });
+        if let (Some(_), Some(_)) = (&trial.motion_bag, trial.motion_lowpass_hz) {
+            // The bag's topics are interpolated onto the joint-state timeline and differentiated
+            // in one step (io::mcap): there is no table of positions to filter in between.
+            return Err(AnalysisError::Unsupported {
+                file: trial.path.display().to_string(),
+                key: "motion.lowpass_hz".to_owned(),
+                what: "low-pass filtering of a ROS 2 bag motion (it is resampled, not filtered: export it to a CSV motion to filter it; F/T topics take `contact.sensor.lowpass_hz`)".to_owned(),
+            });
+        }
         let has_model = model.is_some();
         let mut cx = LoadContext::new(trial, model);
         cx.warnings = model_warnings;
@@ -118,14 +129,6 @@ impl Recording {
                 Some(link) if has_model => Some(cx.frame(format!("contact[{i}].link"), link)?),
                 _ => None,
             });
-            if c.lowpass_hz.is_some() {
-                // Parsed (io::trial) but not yet applied to the sources: refused, not ignored.
-                return Err(AnalysisError::Unsupported {
-                    file: cx.trial_file.clone(),
-                    key: format!("contact[{i}].sensor.lowpass_hz"),
-                    what: "low-pass filtering of a sensor in `analyze`".to_owned(),
-                });
-            }
             let source = contact_source(&c.sensor, i, &mut cx)?;
             match (source.surface(), c.surface) {
                 (Some(plane), _) => contact_planes.push(plane),
@@ -137,14 +140,6 @@ impl Recording {
                 }
             }
             contacts.push(source);
-        }
-        if trial.motion_lowpass_hz.is_some() {
-            return Err(AnalysisError::Unsupported {
-                file: cx.trial_file.clone(),
-                key: "motion.lowpass_hz".to_owned(),
-                what: "low-pass filtering of the motion in `analyze` (use `copzmp zmp --lowpass`)"
-                    .to_owned(),
-            });
         }
         let body = body_source(trial.body.as_ref(), &mut cx)?;
         let trial_file = cx.trial_file.clone();

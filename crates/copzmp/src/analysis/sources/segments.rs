@@ -7,7 +7,7 @@ use super::{AnalysisError, BodySource, BodyWorkspace, ContactFrames, LoadContext
 use crate::algorithms::differentiate::Scheme;
 use crate::analysis::Status;
 use crate::balance::gravito_inertial_wrench;
-use crate::io::segments::{read_segment_model, read_segment_motion};
+use crate::io::segments::{read_segment_model, segment_motion_from_table};
 use crate::io::table::Table;
 use crate::model::segments::{SegmentModel, SegmentMotion};
 use crate::spatial::{Vec3, Wrench};
@@ -26,7 +26,8 @@ pub struct SegmentBody {
 }
 
 impl SegmentBody {
-    /// Reads `segments` and `motion`.
+    /// Reads `segments` and `motion`; with `[motion] lowpass_hz` the segments' columns (not
+    /// the quaternions) are low-pass filtered before differentiation.
     pub(crate) fn load(
         segments: &Path,
         motion: &Path,
@@ -34,7 +35,17 @@ impl SegmentBody {
     ) -> Result<Self, AnalysisError> {
         let model = read_segment_model(segments)?;
         let file = motion.display().to_string();
-        let motion = read_segment_motion(&model, motion, Scheme::CentralDifference)?;
+        let mut table = Table::read_csv(motion)?;
+        if let Some(hz) = cx.trial.motion_lowpass_hz {
+            let columns = super::urdf::motion_columns(&table, |name| {
+                model.segments().iter().any(|s| {
+                    name.strip_prefix(s.name())
+                        .is_some_and(|rest| rest.starts_with('.'))
+                })
+            });
+            super::urdf::lowpass_motion(&mut table, &columns, hz, cx)?;
+        }
+        let motion = segment_motion_from_table(&model, &table, Scheme::CentralDifference)?;
         if motion.is_empty() {
             return Err(AnalysisError::NoSamples { file });
         }

@@ -7,8 +7,9 @@ use super::{AnalysisError, BodySource, BodyWorkspace, ContactFrames, LoadContext
 use crate::algorithms::centroidal;
 use crate::algorithms::differentiate::Scheme;
 use crate::algorithms::kinematics::forward_kinematics;
+use crate::algorithms::lowpass::DEFAULT_ORDER;
 use crate::analysis::Status;
-use crate::io::motion::Motion;
+use crate::io::motion::{mujoco_vectors_to_named, Motion};
 use crate::io::table::Table;
 use crate::model::{Data, Model};
 use crate::spatial::{Vec3, Wrench};
@@ -38,8 +39,26 @@ impl UrdfBody {
         };
         let file = motion.display().to_string();
         let motion = match cx.take_bag_motion() {
-            Some(m) => m, // a ROS 2 bag motion, read by `sources::bag`
-            None => Motion::read_csv(&model, motion, Scheme::CentralDifference)?,
+            Some(m) => m, // a ROS 2 bag motion, read by `sources::bag` (never filtered)
+            None => {
+                let mut table = Table::read_csv(motion)?;
+                if let Some(hz) = cx.trial.motion_lowpass_hz {
+                    if table.index_of("qpos0").is_some() {
+                        // MuJoCo's vectors hold quaternions unnamed: named columns first.
+                        table = mujoco_vectors_to_named(&model, &table)?;
+                    }
+                    let joints: Vec<&str> = model.joint_names().collect();
+                    let columns = motion_columns(&table, |name| {
+                        name.starts_with("base.")
+                            || joints.iter().any(|j| {
+                                name.strip_prefix(j)
+                                    .is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
+                            })
+                    });
+                    lowpass_motion(&mut table, &columns, hz, cx)?;
+                }
+                Motion::from_table(&model, &table, Scheme::CentralDifference)?
+            }
         };
         Ok(Self {
             model,
@@ -48,6 +67,41 @@ impl UrdfBody {
             gravity: cx.trial.gravity,
         })
     }
+}
+
+/// The indices of the motion columns of `table` that `[motion] lowpass_hz` filters: those
+/// `is_motion` selects, except `time` and quaternion components
+/// ([`crate::io::lowpass::is_quaternion_column`]: a linear filter breaks their unit norm and
+/// sign). Other columns of the file (a sensor's, kept in the same file) are left as they are.
+pub(crate) fn motion_columns(table: &Table, is_motion: impl Fn(&str) -> bool) -> Vec<usize> {
+    table
+        .names()
+        .iter()
+        .enumerate()
+        .filter(|(_, n)| {
+            n.as_str() != "time" && is_motion(n) && !crate::io::lowpass::is_quaternion_column(n)
+        })
+        .map(|(c, _)| c)
+        .collect()
+}
+
+/// Filters `columns` of the motion `table` with `[motion] lowpass_hz` = `hz` before
+/// differentiation (zero-lag Butterworth, order [`DEFAULT_ORDER`] per pass, at the file's
+/// uniform rate); errors name the trial key and the motion file.
+pub(crate) fn lowpass_motion(
+    table: &mut Table,
+    columns: &[usize],
+    hz: f64,
+    cx: &LoadContext<'_>,
+) -> Result<(), AnalysisError> {
+    table
+        .lowpass_column_indices("time", DEFAULT_ORDER, hz, columns)
+        .map_err(|e| AnalysisError::Lowpass {
+            file: cx.trial_file.clone(),
+            key: "motion.lowpass_hz".to_owned(),
+            hz,
+            problem: e.to_string(),
+        })
 }
 
 impl BodySource for UrdfBody {

@@ -18,14 +18,18 @@ pub struct WorldWrench {
 }
 
 impl WorldWrench {
-    /// Reads the columns of `<prefix>.*` in `file`.
+    /// Reads the columns of `<prefix>.*` in `file` for contact `i`, low-pass filtered with its
+    /// `lowpass_hz` ([`LoadContext::lowpass_columns`]).
     pub(crate) fn load(
+        i: usize,
         file: &Path,
         prefix: &str,
         cx: &mut LoadContext<'_>,
     ) -> Result<Self, AnalysisError> {
         let table = cx.table(file)?;
         let columns = cx.columns(table, prefix, ["fx", "fy", "fz", "mx", "my", "mz"])?;
+        let (hz, key) = cx.contact_lowpass(i);
+        cx.lowpass_columns(table, &columns, hz, &key)?;
         Ok(Self { table, columns })
     }
 }
