@@ -561,16 +561,21 @@ def recording_cases():
         + "".join(f"{t:.2f},0,0,29.4,0,0,0\n" for t in times),
         "truth_shifted.csv": "time,left.fx,left.fy,left.fz,left.mx,left.my,left.mz\n"
         + "".join(f"{t + 0.005:.3f},0,0,29.4,0,0,0\n" for t in times),
+        # Long enough for the low-pass filter's edge padding (40 rows at 100 Hz).
+        "motion_long.csv": "time,base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz,hip\n"
+        + "".join(f"{0.01 * k:.2f},0,0,0.3,1,0,0,0,0\n" for k in range(40)),
+        "truth_long.csv": "time,left.fx,left.fy,left.fz,left.mx,left.my,left.mz\n"
+        + "".join(f"{0.01 * k:.2f},0,0,29.4,0,0,0\n" for k in range(40)),
     }
     for name, text in files.items():
         with open(os.path.join(data, name), "w") as f:
             f.write(text)
 
     def trial(urdf="data/leg.urdf", motion="data/motion.csv", link="foot", sensor="data/truth.csv",
-              columns="left"):
-        return (f'[model]\nurdf = "{urdf}"\n[motion]\nfile = "{motion}"\n'
-                f'[[contact]]\nname = "left"\nlink = "{link}"\n'
-                f'sensor = {{ kind = "world_wrench", file = "{sensor}", columns = "{columns}" }}\n')
+              columns="left", motion_keys="", sensor_keys="", name="left"):
+        return (f'[model]\nurdf = "{urdf}"\n[motion]\nfile = "{motion}"\n{motion_keys}'
+                f'[[contact]]\nname = "{name}"\nlink = "{link}"\n'
+                f'sensor = {{ kind = "world_wrench", file = "{sensor}", columns = "{columns}"{sensor_keys} }}\n')
 
     case("recording/missing_urdf.toml", "recording", "", "nope.urdf", trial(urdf="data/nope.urdf"))
     case("recording/bad_urdf.toml", "recording", "Model", "loop.urdf", trial(urdf="../urdf/loop.urdf"))
@@ -583,6 +588,18 @@ def recording_cases():
          trial(columns="right"))
     case("recording/time_mismatch.toml", "recording", "TimeMismatch", "truth_shifted.csv",
          trial(sensor="data/truth_shifted.csv"))
+    long = dict(motion="data/motion_long.csv", sensor="data/truth_long.csv")
+    case("recording/lowpass_above_nyquist.toml", "recording", "Lowpass", "contact[0].sensor.lowpass_hz",
+         trial(sensor_keys=", lowpass_hz = 50.0", **long))
+    case("recording/motion_lowpass_above_nyquist.toml", "recording", "Lowpass", "motion.lowpass_hz",
+         trial(motion_keys="lowpass_hz = 60.0\n", **long))
+    case("recording/lowpass_file_too_short.toml", "recording", "Lowpass", "truth.csv",
+         trial(sensor_keys=", lowpass_hz = 6.0"))
+    case("recording/lowpass_shared_column.toml", "recording", "SharedColumnCutoff",
+         "contact[1].sensor.lowpass_hz",
+         trial(sensor_keys=", lowpass_hz = 6.0", **long)
+         + trial(sensor_keys=", lowpass_hz = 8.0", name="right", **long).split("[[contact]]")[1]
+         .join(["[[contact]]", ""]))
 
 
 def segments_cases():
