@@ -713,3 +713,110 @@ fn bag_motion_is_refused_and_bag_ft_topics_are_filtered_after_resampling() {
     }
     assert_eq!(compared, 6, "the six left F/T columns");
 }
+
+/// An MJCF model with a motion in MuJoCo's vectors (`qpos*`, `qvel*`, `qacc*`): the vectors are
+/// named first, so the free joint's quaternion (`qpos3…6`) is not filtered (the base orientation
+/// is the unfiltered one) while its position (`qpos0…2`, copied unchanged into `base.x y z`) is
+/// the filtered column.
+#[test]
+fn mjcf_vectors_keep_their_quaternions() {
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/mjcf");
+    let motion = data.join("features_flat.csv");
+    let dir = scratch("mjcf");
+    let table = Table::read_csv(&motion).unwrap();
+    let mut csv = String::from("time,feet.fx,feet.fy,feet.fz,feet.mx,feet.my,feet.mz\n");
+    for t in table.column("time").unwrap() {
+        let _ = writeln!(csv, "{t},0,0,100,0,0,0");
+    }
+    std::fs::write(dir.join("contacts.csv"), csv).unwrap();
+    let trial = |key: &str| {
+        format!(
+            "[model]\nmjcf = {:?}\n[motion]\nfile = {:?}\n{key}\n[[contact]]\nname = \"feet\"\nlink = \"l_sole\"\nsurface = \"floor\"\n[contact.sensor]\nkind = \"world_wrench\"\nfile = \"contacts.csv\"\n",
+            data.join("features/features.xml").display().to_string(),
+            motion.display().to_string(),
+        )
+    };
+    let hz = 10.0;
+    let raw = Recording::load(&write_trial(&dir, "raw.toml", &trial(""))).unwrap();
+    let rec = Recording::load(&write_trial(
+        &dir,
+        "f.toml",
+        &trial(&format!("lowpass_hz = {hz:?}")),
+    ))
+    .unwrap();
+    let (_, m_raw) = raw.body.as_ref().unwrap().model().unwrap();
+    let (_, m) = rec.body.as_ref().unwrap().model().unwrap();
+    let rate = uniform_rate(table.column("time").unwrap()).unwrap();
+    let filter = ZeroLagLowPass::new(DEFAULT_ORDER, hz, rate).unwrap();
+    let mut x = table.column("qpos0").unwrap().to_vec();
+    filter.filter_in_place(&mut x).unwrap();
+    let mut moved = 0.0_f64;
+    for (i, want_x) in x.iter().enumerate() {
+        let (b, b_raw) = (m.base(i).unwrap(), m_raw.base(i).unwrap());
+        assert_eq!(b.pose.rotation, b_raw.pose.rotation, "sample {i}");
+        assert!(
+            (b.pose.translation.vector.x - want_x).abs() < 1e-12,
+            "sample {i}"
+        );
+        moved = moved.max((b.pose.translation.vector.x - b_raw.pose.translation.vector.x).abs());
+    }
+    assert!(moved > 0.0, "the base position was not filtered");
+}
+
+/// `load_cells` (3-axis cells in a sole on a one-link URDF): the cells' columns are filtered,
+/// equal to the trial on the cells' file filtered first; another column of the file is not.
+#[test]
+fn load_cells_equal_the_trial_on_a_prefiltered_file() {
+    let dir = scratch("cells");
+    std::fs::write(
+        dir.join("foot.urdf"),
+        "<robot name=\"foot\"><link name=\"sole\"><inertial><mass value=\"1\"/><inertia ixx=\"0.01\" iyy=\"0.01\" izz=\"0.01\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link></robot>\n",
+    )
+    .unwrap();
+    let mut motion = String::from("time,base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz\n");
+    let mut cells = String::from("time,c.f1.x,c.f1.y,c.f1.z,c.f2.x,c.f2.y,c.f2.z,other\n");
+    for k in 0..400 {
+        let t = k as f64 / 200.0;
+        let alt = if k % 2 == 0 { 1.0 } else { -1.0 };
+        let _ = writeln!(motion, "{t},0.3,0.1,0,1,0,0,0");
+        let _ = writeln!(
+            cells,
+            "{t},{},0,{},0,{},{},{alt}",
+            alt,
+            300.0 + 20.0 * alt + 50.0 * t,
+            0.5 * alt,
+            200.0 - 10.0 * alt
+        );
+    }
+    std::fs::write(dir.join("motion.csv"), motion).unwrap();
+    std::fs::write(dir.join("cells.csv"), &cells).unwrap();
+    let trial = |file: &str, key: &str| {
+        format!(
+            "[model]\nurdf = \"foot.urdf\"\n[motion]\nfile = \"motion.csv\"\n[[contact]]\nname = \"c\"\nlink = \"sole\"\nsurface = \"floor\"\n[contact.sensor]\nkind = \"load_cells\"\nfile = \"{file}\"\naxes = 3\ncells = [[0.1, 0.0], [-0.05, 0.02]]\n{key}"
+        )
+    };
+    let a = samples(&write_trial(
+        &dir,
+        "f.toml",
+        &trial("cells.csv", "lowpass_hz = 15.0"),
+    ));
+    let rec = Recording::load(&write_trial(
+        &dir,
+        "f.toml",
+        &trial("cells.csv", "lowpass_hz = 15.0"),
+    ))
+    .unwrap();
+    let other = rec.tables[0].column("other").unwrap();
+    assert!(other
+        .iter()
+        .enumerate()
+        .all(|(k, v)| v.abs() == 1.0 && (k % 2 == 0) == (*v > 0.0)));
+    let mut t = Table::read_csv(&dir.join("cells.csv")).unwrap();
+    t.lowpass_columns("time", DEFAULT_ORDER, 15.0, |n| n == "other")
+        .unwrap();
+    write_table(&dir.join("cells_f.csv"), &t);
+    let b = samples(&write_trial(&dir, "p.toml", &trial("cells_f.csv", "")));
+    same_samples(&a, &b);
+    let raw = samples(&write_trial(&dir, "r.toml", &trial("cells.csv", "")));
+    assert!(largest_change(&a, &raw) > 1.0);
+}

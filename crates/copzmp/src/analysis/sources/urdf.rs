@@ -47,7 +47,11 @@ impl UrdfBody {
                         // MuJoCo's vectors hold quaternions unnamed: named columns first.
                         table = mujoco_vectors_to_named(&model, &table)?;
                     }
-                    let joints: Vec<&str> = model.joint_names().collect();
+                    // Scalar joints (`<joint>`, `.v`, `.a`) and ball joints (`<ball>.wx …`).
+                    let joints: Vec<&str> = model
+                        .joint_names()
+                        .chain(model.ball_joints().iter().map(|b| b.name.as_str()))
+                        .collect();
                     let columns = motion_columns(&table, |name| {
                         name.starts_with("base.")
                             || joints.iter().any(|j| {
