@@ -109,16 +109,16 @@ impl Table {
 
     /// Filters the columns of index `columns` in place (as [`Table::lowpass_columns`]; the
     /// time column is never filtered, even if listed). The filter is designed once, at the rate
-    /// of `time_column`, which must be uniform ([`uniform_rate`]); one buffer per column is
-    /// allocated by the filter, none per sample.
+    /// of `time_column`, which must be uniform ([`uniform_rate`]).
+    /// Runs at load time, not per sample.
     ///
     /// ```
     /// use copzmp::io::table::Table;
     /// let csv = (0..100).map(|k| format!("{},{},{}\n", k as f64 / 100.0, (k % 2) as f64, (k % 2) as f64)).collect::<String>();
-    /// let mut t = Table::from_reader("x.csv", format!("time,x,x\n{csv}").as_bytes()).unwrap();
+    /// let mut t = Table::from_reader("x.csv", format!("time,x,y\n{csv}").as_bytes()).unwrap();
     /// t.lowpass_column_indices("time", 2, 5.0, &[2]).unwrap();
-    /// assert_eq!(t.column_at(1).unwrap()[50], 0.0); // the first `x` untouched
-    /// assert!((t.column_at(2).unwrap()[50] - 0.5).abs() < 0.05);
+    /// assert_eq!(t.column("x").unwrap()[50], 0.0); // `x` untouched
+    /// assert!((t.column("y").unwrap()[50] - 0.5).abs() < 0.05);
     /// ```
     pub fn lowpass_column_indices(
         &mut self,
