@@ -261,7 +261,9 @@ fn stream<R: Read>(
                     let bad = |problem| bad_record(file, "Schema", problem);
                     let mut f = Fields::new(data);
                     let id = f.u16().ok_or_else(|| bad("no id"))?;
-                    let name = f.string().ok_or_else(|| bad("its name runs past the record"))?;
+                    let name = f
+                        .string()
+                        .ok_or_else(|| bad("its name runs past the record"))?;
                     let encoding = f
                         .string()
                         .ok_or_else(|| bad("its encoding runs past the record"))?;
@@ -282,7 +284,9 @@ fn stream<R: Read>(
                     let (Some(id), Some(schema_id)) = (f.u16(), f.u16()) else {
                         return Err(bad("no id or schema id"));
                     };
-                    let topic = f.string().ok_or_else(|| bad("its topic runs past the record"))?;
+                    let topic = f
+                        .string()
+                        .ok_or_else(|| bad("its topic runs past the record"))?;
                     let encoding = f
                         .string()
                         .ok_or_else(|| bad("its message encoding runs past the record"))?;
@@ -1592,7 +1596,12 @@ mod tests {
         let info = info_from("index.mcap", &bag_of(&index)[..]).unwrap();
         assert!(info.topics.is_empty());
         let mut channel = vec![0x04u8];
-        let body = [&[1u8, 0, 0, 0][..], &0xFFFF_FFF0u32.to_le_bytes()[..], b"/t"].concat();
+        let body = [
+            &[1u8, 0, 0, 0][..],
+            &0xFFFF_FFF0u32.to_le_bytes()[..],
+            b"/t",
+        ]
+        .concat();
         channel.extend_from_slice(&(body.len() as u64).to_le_bytes());
         channel.extend_from_slice(&body);
         let e = info_from("channel.mcap", &bag_of(&channel)[..]).unwrap_err();
