@@ -9,7 +9,7 @@ use copzmp::algorithms::zmp_series::{zmp_series, zmp_series_of_segments, ZmpOpti
 use copzmp::balance::DEFAULT_MIN_NORMAL_FORCE;
 use copzmp::io::lowpass::is_quaternion_column;
 use copzmp::io::mcap::{read_motion, GapLimit, MotionTopics, TimeSource};
-use copzmp::io::motion::Motion;
+use copzmp::io::motion::{mujoco_vectors_to_named, Motion};
 use copzmp::io::robot::load_robot;
 use copzmp::io::segments::{read_segment_model, segment_motion_from_table};
 use copzmp::io::table::Table;
@@ -151,10 +151,15 @@ fn read_bag_motion(model: &Model, args: &Args, scheme: Scheme) -> anyhow::Result
     Ok(motion)
 }
 
-/// The motion file as a table, low-pass filtered when `--lowpass` is given.
-fn read_motion_table(args: &Args) -> anyhow::Result<Table> {
+/// The motion file as a table, low-pass filtered when `--lowpass` is given (quaternion
+/// components excepted: a motion in MuJoCo's `qpos`/`qvel`/`qacc` vectors of `model` is first
+/// rewritten with named columns, so its quaternions can be told apart).
+fn read_motion_table(args: &Args, model: Option<&Model>) -> anyhow::Result<Table> {
     let mut table = Table::read_csv(&args.motion).context("reading the motion file")?;
     if let Some(hz) = args.lowpass {
+        if let (Some(model), true) = (model, table.index_of("qpos0").is_some()) {
+            table = mujoco_vectors_to_named(model, &table).context("reading the motion file")?;
+        }
         table
             .lowpass_columns("time", args.lowpass_order, hz, is_quaternion_column)
             .with_context(|| format!("--lowpass {hz}"))?;
@@ -198,13 +203,13 @@ pub fn run(args: Args) -> anyhow::Result<()> {
             }
             read_bag_motion(&model, &args, scheme)?
         } else {
-            let table = read_motion_table(&args)?;
+            let table = read_motion_table(&args, Some(&model))?;
             Motion::from_table(&model, &table, scheme).context("reading the motion file")?
         };
         zmp_series(&model, &motion, &options).context("computing the ZMP")?
     } else if let Some(toml) = &args.segments {
         let model = read_segment_model(toml).context("reading the segment file")?;
-        let table = read_motion_table(&args)?;
+        let table = read_motion_table(&args, None)?;
         let motion = segment_motion_from_table(&model, &table, scheme)
             .context("reading the segment motion file")?;
         zmp_series_of_segments(&model, &motion, &options).context("computing the ZMP")?

@@ -709,8 +709,23 @@ pub fn mujoco_layout(model: &Model) -> Vec<MujocoCoordinate> {
     out
 }
 
-/// Rewrites a motion in MuJoCo's vectors (`time, qpos0…, qvel0…, qacc0…`) as named columns.
-pub(crate) fn mujoco_vectors_to_named(model: &Model, table: &Table) -> Result<Table, MotionError> {
+/// Rewrites a motion in MuJoCo's vectors (`time, qpos0…, qvel0…, qacc0…`) as named columns
+/// (`base.x … base.qz`, `<joint>`, `<joint>.v`, `<ball>.qw …`; docs/formats.md, "Motion file"),
+/// e.g. so that a filter can leave the quaternion components out.
+///
+/// ```
+/// use copzmp::io::motion::mujoco_vectors_to_named;
+/// let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/biped");
+/// let model = copzmp::io::mjcf::load_file(&dir.join("biped.xml")).unwrap().model;
+/// let nq = 7 + model.joint_names().count();
+/// let names: Vec<String> = std::iter::once("time".to_owned()).chain((0..nq).map(|i| format!("qpos{i}"))).collect();
+/// let mut columns = vec![vec![0.0, 0.01]];
+/// for i in 0..nq { columns.push(vec![if i == 3 { 1.0 } else { 0.0 }; 2]); }
+/// let table = copzmp::io::table::Table::from_columns("q.csv", names, columns).unwrap();
+/// let named = mujoco_vectors_to_named(&model, &table).unwrap();
+/// assert_eq!(named.column("base.qw").unwrap(), &[1.0, 1.0]);
+/// ```
+pub fn mujoco_vectors_to_named(model: &Model, table: &Table) -> Result<Table, MotionError> {
     let file = table.file().to_owned();
     let layout = mujoco_layout(model);
     let nq: usize = layout.iter().map(|c| c.sizes().0).sum();
