@@ -754,6 +754,11 @@ def mcap_cases():
     # A channel whose topic declares 4 GB (mcap::parse_record reserved it: found by fuzzing).
     hostile = rec(0x04, struct.pack("<HH", 1, 0) + struct.pack("<I", 0xFFFFFFF0) + b"/joint_states")
     case("mcap/hostile_string_length.mcap", "mcap", "BadRecord", "topic runs past the record", mcap_file(hostile))
+    # An uncompressed chunk whose last record runs 10 bytes past the chunk's records (the MCAP
+    # decoder's length subtraction overflowed: found by fuzzing).
+    recs = schema_rec(1, JS) + channel_rec(1, 1, "/joint_states") + message_rec(1, 0, T0, joint_state(T0, ["hip"], [0.0]))
+    past = rec(0x06, struct.pack("<QQQI", T0, T0, len(recs), 0) + mstr("") + struct.pack("<Q", len(recs) - 10) + recs)
+    case("mcap/record_past_chunk.mcap", "mcap", "BadRecord", "runs past the end of its chunk", mcap_file(past))
     case("mcap/short_payload.mcap", "mcap", "Decode", "message 3",
          bag(js_payload=lambda i, t: joint_state(t, ["hip"], [0.0])[:-6] if i == 3 else joint_state(t, ["hip"], [0.0])))
     case("mcap/position_count.mcap", "mcap", "Decode", "`position` has 0",

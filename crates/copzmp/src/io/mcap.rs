@@ -232,6 +232,7 @@ fn stream<R: Read>(
             .with_validate_summary_section_crc(true)
             .with_record_length_limit(MAX_RECORD_BYTES),
     );
+    let mut framing = Framing::default();
     let mut channels: HashMap<u16, ChannelEntry> = HashMap::new();
     let mut schemas: HashMap<u16, SchemaEntry> = HashMap::new();
     while let Some(event) = linear.next_event() {
@@ -250,6 +251,9 @@ fn stream<R: Read>(
                         }
                     }
                 };
+                framing
+                    .feed(&buf[..n])
+                    .map_err(|problem| bad_record(file, "Chunk", problem))?;
                 linear.notify_read(n);
             }
             // Only the three records the reader needs are decoded, by [`Fields`] (every length
@@ -328,6 +332,178 @@ fn stream<R: Read>(
         }
     }
     Ok(())
+}
+
+/// The record framing of an MCAP byte stream, checked as the bytes are read and before the MCAP
+/// decoder sees them, for one defect the decoder does not catch: a record of an uncompressed
+/// chunk that runs past the chunk's records (mcap 0.26's `LinearReader` subtracts its length
+/// from what is left of the chunk unchecked: an overflow, found by fuzzing). Everything else is
+/// left to the decoder. Constant memory; each byte is looked at once (bodies are skipped).
+#[derive(Default)]
+struct Framing {
+    stage: Stage,
+    /// Bytes of the fixed-size field being collected.
+    field: [u8; 32],
+    got: usize,
+}
+
+#[derive(Default, Clone, Copy)]
+enum Stage {
+    /// The 8 bytes of the leading magic.
+    #[default]
+    Magic,
+    /// A record's opcode and length (9 bytes).
+    Header,
+    /// A record body to skip; `footer` when it is the Footer's (the closing magic follows).
+    Body { left: u64, footer: bool },
+    /// A chunk's start, end, uncompressed size, CRC and compression-name length (32 bytes).
+    ChunkFixed { left: u64 },
+    /// The compression name.
+    ChunkName { left: u64, name: u64 },
+    /// The records' length (8 bytes).
+    ChunkRecordsLength { left: u64, compressed: bool },
+    /// The records of an uncompressed chunk: a record header (9 bytes) next.
+    Inner { records: u64, after: u64 },
+    /// The body of a record inside an uncompressed chunk.
+    InnerBody { body: u64, records: u64, after: u64 },
+    /// After the Footer: the closing magic (left to the decoder).
+    Done,
+}
+
+impl Framing {
+    /// Collects `n` bytes of a field from `bytes[*at..]`; true when complete.
+    fn collect(&mut self, n: usize, bytes: &[u8], at: &mut usize) -> bool {
+        let take = (n - self.got).min(bytes.len() - *at);
+        self.field[self.got..self.got + take].copy_from_slice(&bytes[*at..*at + take]);
+        self.got += take;
+        *at += take;
+        if self.got == n {
+            self.got = 0;
+            true
+        } else {
+            false
+        }
+    }
+
+    fn u64_at(&self, i: usize) -> u64 {
+        let mut b = [0u8; 8];
+        b.copy_from_slice(&self.field[i..i + 8]);
+        u64::from_le_bytes(b)
+    }
+
+    /// Skips up to `left` bytes; what is still to skip.
+    fn skip(left: u64, bytes: &[u8], at: &mut usize) -> u64 {
+        let take = left.min((bytes.len() - *at) as u64);
+        *at += take as usize;
+        left - take
+    }
+
+    fn feed(&mut self, bytes: &[u8]) -> Result<(), &'static str> {
+        const CHUNK: u8 = 0x06;
+        const FOOTER: u8 = 0x02;
+        let mut at = 0;
+        while at < bytes.len() {
+            let stage = self.stage;
+            self.stage = match stage {
+                Stage::Magic if self.collect(8, bytes, &mut at) => Stage::Header,
+                Stage::Header if self.collect(9, bytes, &mut at) => {
+                    let (opcode, len) = (self.field[0], self.u64_at(1));
+                    match opcode {
+                        CHUNK if len >= 32 => Stage::ChunkFixed { left: len },
+                        _ => Stage::Body {
+                            left: len,
+                            footer: opcode == FOOTER,
+                        },
+                    }
+                }
+                Stage::Body { left, footer } => match Self::skip(left, bytes, &mut at) {
+                    0 if footer => Stage::Done,
+                    0 => Stage::Header,
+                    left => Stage::Body { left, footer },
+                },
+                Stage::ChunkFixed { left } if self.collect(32, bytes, &mut at) => {
+                    let name = u64::from(u32::from_le_bytes([
+                        self.field[28],
+                        self.field[29],
+                        self.field[30],
+                        self.field[31],
+                    ]));
+                    match (left - 32).checked_sub(name) {
+                        Some(rest) if rest >= 8 => Stage::ChunkName {
+                            left: left - 32,
+                            name,
+                        },
+                        _ => Stage::Body {
+                            left: left - 32,
+                            footer: false,
+                        }, // malformed: the decoder says so
+                    }
+                }
+                Stage::ChunkName { left, name } => {
+                    let rest = Self::skip(name, bytes, &mut at);
+                    let left = left - (name - rest);
+                    if rest == 0 {
+                        Stage::ChunkRecordsLength {
+                            left,
+                            compressed: name > 0,
+                        }
+                    } else {
+                        Stage::ChunkName { left, name: rest }
+                    }
+                }
+                Stage::ChunkRecordsLength { left, compressed }
+                    if self.collect(8, bytes, &mut at) =>
+                {
+                    let records = self.u64_at(0);
+                    let left = left - 8;
+                    match left.checked_sub(records) {
+                        Some(after) if !compressed => Stage::Inner { records, after },
+                        _ => Stage::Body {
+                            left,
+                            footer: false,
+                        },
+                    }
+                }
+                Stage::Inner { records: 0, after } => Stage::Body {
+                    left: after,
+                    footer: false,
+                },
+                Stage::Inner { records, after } => {
+                    if records < 9 {
+                        return Err("a record runs past the end of its chunk");
+                    }
+                    if !self.collect(9, bytes, &mut at) {
+                        continue;
+                    }
+                    let body = self.u64_at(1);
+                    match (records - 9).checked_sub(body) {
+                        Some(rest) => Stage::InnerBody {
+                            body,
+                            records: rest,
+                            after,
+                        },
+                        None => return Err("a record runs past the end of its chunk"),
+                    }
+                }
+                Stage::InnerBody {
+                    body,
+                    records,
+                    after,
+                } => match Self::skip(body, bytes, &mut at) {
+                    0 => Stage::Inner { records, after },
+                    body => Stage::InnerBody {
+                        body,
+                        records,
+                        after,
+                    },
+                },
+                Stage::Done => return Ok(()),
+                // A field still being collected (all its bytes were taken).
+                stage => stage,
+            };
+        }
+        Ok(())
+    }
 }
 
 /// MCAP opcodes of the records the reader decodes (MCAP specification, "Records").
