@@ -586,16 +586,21 @@ def recording_cases():
         + "".join(f"{t:.2f},0,0,29.4,0,0,0\n" for t in times),
         "truth_shifted.csv": "time,left.fx,left.fy,left.fz,left.mx,left.my,left.mz\n"
         + "".join(f"{t + 0.005:.3f},0,0,29.4,0,0,0\n" for t in times),
+        # Long enough for the low-pass filter's edge padding (40 rows at 100 Hz).
+        "motion_long.csv": "time,base.x,base.y,base.z,base.qw,base.qx,base.qy,base.qz,hip\n"
+        + "".join(f"{0.01 * k:.2f},0,0,0.3,1,0,0,0,0\n" for k in range(40)),
+        "truth_long.csv": "time,left.fx,left.fy,left.fz,left.mx,left.my,left.mz\n"
+        + "".join(f"{0.01 * k:.2f},0,0,29.4,0,0,0\n" for k in range(40)),
     }
     for name, text in files.items():
         with open(os.path.join(data, name), "w") as f:
             f.write(text)
 
     def trial(urdf="data/leg.urdf", motion="data/motion.csv", link="foot", sensor="data/truth.csv",
-              columns="left"):
-        return (f'[model]\nurdf = "{urdf}"\n[motion]\nfile = "{motion}"\n'
-                f'[[contact]]\nname = "left"\nlink = "{link}"\n'
-                f'sensor = {{ kind = "world_wrench", file = "{sensor}", columns = "{columns}" }}\n')
+              columns="left", motion_keys="", sensor_keys="", name="left"):
+        return (f'[model]\nurdf = "{urdf}"\n[motion]\nfile = "{motion}"\n{motion_keys}'
+                f'[[contact]]\nname = "{name}"\nlink = "{link}"\n'
+                f'sensor = {{ kind = "world_wrench", file = "{sensor}", columns = "{columns}"{sensor_keys} }}\n')
 
     case("recording/missing_urdf.toml", "recording", "", "nope.urdf", trial(urdf="data/nope.urdf"))
     case("recording/bad_urdf.toml", "recording", "Model", "loop.urdf", trial(urdf="../urdf/loop.urdf"))
@@ -608,6 +613,18 @@ def recording_cases():
          trial(columns="right"))
     case("recording/time_mismatch.toml", "recording", "TimeMismatch", "truth_shifted.csv",
          trial(sensor="data/truth_shifted.csv"))
+    long = dict(motion="data/motion_long.csv", sensor="data/truth_long.csv")
+    case("recording/lowpass_above_nyquist.toml", "recording", "Lowpass", "contact[0].sensor.lowpass_hz",
+         trial(sensor_keys=", lowpass_hz = 50.0", **long))
+    case("recording/motion_lowpass_above_nyquist.toml", "recording", "Lowpass", "motion.lowpass_hz",
+         trial(motion_keys="lowpass_hz = 60.0\n", **long))
+    case("recording/lowpass_file_too_short.toml", "recording", "Lowpass", "truth.csv",
+         trial(sensor_keys=", lowpass_hz = 6.0"))
+    case("recording/lowpass_shared_column.toml", "recording", "SharedColumnCutoff",
+         "contact[1].sensor.lowpass_hz",
+         trial(sensor_keys=", lowpass_hz = 6.0", **long)
+         + trial(sensor_keys=", lowpass_hz = 8.0", name="right", **long).split("[[contact]]")[1]
+         .join(["[[contact]]", ""]))
 
 
 def segments_cases():
@@ -759,6 +776,14 @@ def mcap_cases():
     frame = b"\x28\xb5\x2f\xfd\x00\x00" + (1 | len(inner) << 3).to_bytes(3, "little") + inner
     big = rec(0x06, struct.pack("<QQQI", T0, T0, 1 << 30, 0) + mstr("zstd") + struct.pack("<Q", len(frame)) + frame)
     case("mcap/huge_compressed_record.mcap", "mcap", "Format", "exceeds limit", mcap_file(big))
+    # A channel whose topic declares 4 GB (mcap::parse_record reserved it: found by fuzzing).
+    hostile = rec(0x04, struct.pack("<HH", 1, 0) + struct.pack("<I", 0xFFFFFFF0) + b"/joint_states")
+    case("mcap/hostile_string_length.mcap", "mcap", "BadRecord", "topic runs past the record", mcap_file(hostile))
+    # An uncompressed chunk whose last record runs 10 bytes past the chunk's records (the MCAP
+    # decoder's length subtraction overflowed: found by fuzzing).
+    recs = schema_rec(1, JS) + channel_rec(1, 1, "/joint_states") + message_rec(1, 0, T0, joint_state(T0, ["hip"], [0.0]))
+    past = rec(0x06, struct.pack("<QQQI", T0, T0, len(recs), 0) + mstr("") + struct.pack("<Q", len(recs) - 10) + recs)
+    case("mcap/record_past_chunk.mcap", "mcap", "BadRecord", "runs past the end of its chunk", mcap_file(past))
     case("mcap/short_payload.mcap", "mcap", "Decode", "message 3",
          bag(js_payload=lambda i, t: joint_state(t, ["hip"], [0.0])[:-6] if i == 3 else joint_state(t, ["hip"], [0.0])))
     case("mcap/position_count.mcap", "mcap", "Decode", "`position` has 0",

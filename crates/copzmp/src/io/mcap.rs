@@ -24,7 +24,6 @@ use std::collections::HashMap;
 use std::io::Read;
 use std::path::Path;
 
-use mcap::records::Record;
 use mcap::sans_io::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
 use crate::algorithms::differentiate::Scheme;
@@ -86,6 +85,16 @@ pub enum McapReadError {
         file: String,
         /// What the MCAP reader said.
         error: mcap::McapError,
+    },
+    /// A Schema, Channel or Message record whose fields do not fit in it.
+    #[error("{file}: not a valid MCAP file: a {record} record: {problem}")]
+    BadRecord {
+        /// File name.
+        file: String,
+        /// The record type.
+        record: &'static str,
+        /// What does not fit.
+        problem: &'static str,
     },
     /// A requested topic is not in the bag.
     #[error("{file}: no topic `{topic}` (topics: {})", if available.is_empty() { "none".to_owned() } else { available.join(", ") })]
@@ -223,6 +232,7 @@ fn stream<R: Read>(
             .with_validate_summary_section_crc(true)
             .with_record_length_limit(MAX_RECORD_BYTES),
     );
+    let mut framing = Framing::default();
     let mut channels: HashMap<u16, ChannelEntry> = HashMap::new();
     let mut schemas: HashMap<u16, SchemaEntry> = HashMap::new();
     while let Some(event) = linear.next_event() {
@@ -241,54 +251,319 @@ fn stream<R: Read>(
                         }
                     }
                 };
+                framing
+                    .feed(&buf[..n])
+                    .map_err(|problem| bad_record(file, "Chunk", problem))?;
                 linear.notify_read(n);
             }
-            LinearReadEvent::Record { opcode, data } => {
-                match mcap::parse_record(opcode, data).map_err(format)? {
-                    Record::Schema { header, .. } => {
-                        schemas.insert(
-                            header.id,
-                            SchemaEntry {
-                                name: header.name,
-                                encoding: header.encoding,
-                            },
-                        );
+            // Only the three records the reader needs are decoded, by [`Fields`] (every length
+            // checked against the record's own bytes before anything is read or allocated):
+            // `mcap::parse_record` reserves a string's declared length first, so a 60-byte
+            // record could ask for gigabytes (found by fuzzing, a MetadataIndex record).
+            LinearReadEvent::Record { opcode, data } => match opcode {
+                OP_SCHEMA => {
+                    let bad = |problem| bad_record(file, "Schema", problem);
+                    let mut f = Fields::new(data);
+                    let id = f.u16().ok_or_else(|| bad("no id"))?;
+                    let name = f
+                        .string()
+                        .ok_or_else(|| bad("its name runs past the record"))?;
+                    let encoding = f
+                        .string()
+                        .ok_or_else(|| bad("its encoding runs past the record"))?;
+                    if id == 0 {
+                        return Err(bad("id 0 (reserved for \"no schema\")"));
                     }
-                    Record::Channel(c) => {
-                        channels.insert(
-                            c.id,
-                            ChannelEntry {
-                                topic: c.topic,
-                                schema_id: c.schema_id,
-                                message_encoding: c.message_encoding,
-                            },
-                        );
-                    }
-                    Record::Message { header, data } => {
-                        let Some(channel) = channels.get(&header.channel_id) else {
-                            return Err(format(mcap::McapError::UnknownChannel(
-                                header.sequence,
-                                header.channel_id,
-                            )));
-                        };
-                        let schema = if channel.schema_id == 0 {
-                            None
-                        } else {
-                            schemas.get(&channel.schema_id)
-                        };
-                        on_message(MessageEvent {
-                            channel,
-                            schema,
-                            log_time: header.log_time,
-                            data: &data,
-                        })?;
-                    }
-                    _ => {}
+                    schemas.insert(
+                        id,
+                        SchemaEntry {
+                            name: name.to_owned(),
+                            encoding: encoding.to_owned(),
+                        },
+                    );
                 }
-            }
+                OP_CHANNEL => {
+                    let bad = |problem| bad_record(file, "Channel", problem);
+                    let mut f = Fields::new(data);
+                    let (Some(id), Some(schema_id)) = (f.u16(), f.u16()) else {
+                        return Err(bad("no id or schema id"));
+                    };
+                    let topic = f
+                        .string()
+                        .ok_or_else(|| bad("its topic runs past the record"))?;
+                    let encoding = f
+                        .string()
+                        .ok_or_else(|| bad("its message encoding runs past the record"))?;
+                    channels.insert(
+                        id,
+                        ChannelEntry {
+                            topic: topic.to_owned(),
+                            schema_id,
+                            message_encoding: encoding.to_owned(),
+                        },
+                    );
+                }
+                OP_MESSAGE => {
+                    let mut f = Fields::new(data);
+                    let (Some(channel_id), Some(sequence), Some(log_time), Some(_publish)) =
+                        (f.u16(), f.u32(), f.u64(), f.u64())
+                    else {
+                        return Err(bad_record(file, "Message", "shorter than its header"));
+                    };
+                    let Some(channel) = channels.get(&channel_id) else {
+                        return Err(format(mcap::McapError::UnknownChannel(
+                            sequence, channel_id,
+                        )));
+                    };
+                    let schema = if channel.schema_id == 0 {
+                        None
+                    } else {
+                        schemas.get(&channel.schema_id)
+                    };
+                    on_message(MessageEvent {
+                        channel,
+                        schema,
+                        log_time,
+                        data: f.rest(),
+                    })?;
+                }
+                _ => {}
+            },
         }
     }
     Ok(())
+}
+
+/// The record framing of an MCAP byte stream, checked as the bytes are read and before the MCAP
+/// decoder sees them, for one defect the decoder does not catch: a record of an uncompressed
+/// chunk that runs past the chunk's records (mcap 0.26's `LinearReader` subtracts its length
+/// from what is left of the chunk unchecked: an overflow, found by fuzzing). Everything else is
+/// left to the decoder. Constant memory; each byte is looked at once (bodies are skipped).
+#[derive(Default)]
+struct Framing {
+    stage: Stage,
+    /// Bytes of the fixed-size field being collected.
+    field: [u8; 32],
+    got: usize,
+}
+
+#[derive(Default, Clone, Copy)]
+enum Stage {
+    /// The 8 bytes of the leading magic.
+    #[default]
+    Magic,
+    /// A record's opcode and length (9 bytes).
+    Header,
+    /// A record body to skip; `footer` when it is the Footer's (the closing magic follows).
+    Body { left: u64, footer: bool },
+    /// A chunk's start, end, uncompressed size, CRC and compression-name length (32 bytes).
+    ChunkFixed { left: u64 },
+    /// The compression name.
+    ChunkName { left: u64, name: u64 },
+    /// The records' length (8 bytes).
+    ChunkRecordsLength { left: u64, compressed: bool },
+    /// The records of an uncompressed chunk: a record header (9 bytes) next.
+    Inner { records: u64, after: u64 },
+    /// The body of a record inside an uncompressed chunk.
+    InnerBody { body: u64, records: u64, after: u64 },
+    /// After the Footer: the closing magic (left to the decoder).
+    Done,
+}
+
+impl Framing {
+    /// Collects `n` bytes of a field from `bytes[*at..]`; true when complete.
+    fn collect(&mut self, n: usize, bytes: &[u8], at: &mut usize) -> bool {
+        let take = (n - self.got).min(bytes.len() - *at);
+        self.field[self.got..self.got + take].copy_from_slice(&bytes[*at..*at + take]);
+        self.got += take;
+        *at += take;
+        if self.got == n {
+            self.got = 0;
+            true
+        } else {
+            false
+        }
+    }
+
+    fn u64_at(&self, i: usize) -> u64 {
+        let mut b = [0u8; 8];
+        b.copy_from_slice(&self.field[i..i + 8]);
+        u64::from_le_bytes(b)
+    }
+
+    /// Skips up to `left` bytes; what is still to skip.
+    fn skip(left: u64, bytes: &[u8], at: &mut usize) -> u64 {
+        let take = left.min((bytes.len() - *at) as u64);
+        *at += take as usize;
+        left - take
+    }
+
+    fn feed(&mut self, bytes: &[u8]) -> Result<(), &'static str> {
+        const CHUNK: u8 = 0x06;
+        const FOOTER: u8 = 0x02;
+        let mut at = 0;
+        while at < bytes.len() {
+            let stage = self.stage;
+            self.stage = match stage {
+                Stage::Magic if self.collect(8, bytes, &mut at) => Stage::Header,
+                Stage::Header if self.collect(9, bytes, &mut at) => {
+                    let (opcode, len) = (self.field[0], self.u64_at(1));
+                    match opcode {
+                        CHUNK if len >= 32 => Stage::ChunkFixed { left: len },
+                        _ => Stage::Body {
+                            left: len,
+                            footer: opcode == FOOTER,
+                        },
+                    }
+                }
+                Stage::Body { left, footer } => match Self::skip(left, bytes, &mut at) {
+                    0 if footer => Stage::Done,
+                    0 => Stage::Header,
+                    left => Stage::Body { left, footer },
+                },
+                Stage::ChunkFixed { left } if self.collect(32, bytes, &mut at) => {
+                    let name = u64::from(u32::from_le_bytes([
+                        self.field[28],
+                        self.field[29],
+                        self.field[30],
+                        self.field[31],
+                    ]));
+                    match (left - 32).checked_sub(name) {
+                        Some(rest) if rest >= 8 => Stage::ChunkName {
+                            left: left - 32,
+                            name,
+                        },
+                        _ => Stage::Body {
+                            left: left - 32,
+                            footer: false,
+                        }, // malformed: the decoder says so
+                    }
+                }
+                Stage::ChunkName { left, name } => {
+                    let rest = Self::skip(name, bytes, &mut at);
+                    let left = left - (name - rest);
+                    if rest == 0 {
+                        Stage::ChunkRecordsLength {
+                            left,
+                            compressed: name > 0,
+                        }
+                    } else {
+                        Stage::ChunkName { left, name: rest }
+                    }
+                }
+                Stage::ChunkRecordsLength { left, compressed }
+                    if self.collect(8, bytes, &mut at) =>
+                {
+                    let records = self.u64_at(0);
+                    let left = left - 8;
+                    match left.checked_sub(records) {
+                        Some(after) if !compressed => Stage::Inner { records, after },
+                        _ => Stage::Body {
+                            left,
+                            footer: false,
+                        },
+                    }
+                }
+                Stage::Inner { records: 0, after } => Stage::Body {
+                    left: after,
+                    footer: false,
+                },
+                Stage::Inner { records, after } => {
+                    if records < 9 {
+                        return Err("a record runs past the end of its chunk");
+                    }
+                    if !self.collect(9, bytes, &mut at) {
+                        continue;
+                    }
+                    let body = self.u64_at(1);
+                    match (records - 9).checked_sub(body) {
+                        Some(rest) => Stage::InnerBody {
+                            body,
+                            records: rest,
+                            after,
+                        },
+                        None => return Err("a record runs past the end of its chunk"),
+                    }
+                }
+                Stage::InnerBody {
+                    body,
+                    records,
+                    after,
+                } => match Self::skip(body, bytes, &mut at) {
+                    0 => Stage::Inner { records, after },
+                    body => Stage::InnerBody {
+                        body,
+                        records,
+                        after,
+                    },
+                },
+                Stage::Done => return Ok(()),
+                // A field still being collected (all its bytes were taken).
+                stage => stage,
+            };
+        }
+        Ok(())
+    }
+}
+
+/// MCAP opcodes of the records the reader decodes (MCAP specification, "Records").
+const OP_SCHEMA: u8 = 0x03;
+const OP_CHANNEL: u8 = 0x04;
+const OP_MESSAGE: u8 = 0x05;
+
+fn bad_record(file: &str, record: &'static str, problem: &'static str) -> McapReadError {
+    McapReadError::BadRecord {
+        file: file.to_owned(),
+        record,
+        problem,
+    }
+}
+
+/// Little-endian fields of one record (MCAP: integers little endian, a string is a `u32` byte
+/// length then UTF-8 bytes); each read is checked against the bytes left, nothing is allocated.
+struct Fields<'a> {
+    data: &'a [u8],
+}
+
+impl<'a> Fields<'a> {
+    fn new(data: &'a [u8]) -> Self {
+        Self { data }
+    }
+
+    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
+        if n > self.data.len() {
+            return None;
+        }
+        let (head, rest) = self.data.split_at(n);
+        self.data = rest;
+        Some(head)
+    }
+
+    fn array<const N: usize>(&mut self) -> Option<[u8; N]> {
+        self.take(N).and_then(|b| b.try_into().ok())
+    }
+
+    fn u16(&mut self) -> Option<u16> {
+        self.array().map(u16::from_le_bytes)
+    }
+
+    fn u32(&mut self) -> Option<u32> {
+        self.array().map(u32::from_le_bytes)
+    }
+
+    fn u64(&mut self) -> Option<u64> {
+        self.array().map(u64::from_le_bytes)
+    }
+
+    /// A string; `None` when its length runs past the record or it is not UTF-8.
+    fn string(&mut self) -> Option<&'a str> {
+        let n = usize::try_from(self.u32()?).ok()?;
+        std::str::from_utf8(self.take(n)?).ok()
+    }
+
+    fn rest(self) -> &'a [u8] {
+        self.data
+    }
 }
 
 fn open(path: &Path) -> Result<(String, std::io::BufReader<std::fs::File>), McapReadError> {
@@ -1465,5 +1740,50 @@ mod tests {
         );
         let e = info_from("empty.mcap", &b""[..]).unwrap_err();
         assert!(e.to_string().contains("empty.mcap"), "{e}");
+    }
+
+    /// An MCAP file of the given data records (header, data end without CRC, footer).
+    fn bag_of(records: &[u8]) -> Vec<u8> {
+        let rec = |op: u8, body: &[u8]| {
+            let mut r = vec![op];
+            r.extend_from_slice(&(body.len() as u64).to_le_bytes());
+            r.extend_from_slice(body);
+            r
+        };
+        let s = |t: &str| [&(t.len() as u32).to_le_bytes()[..], t.as_bytes()].concat();
+        let mut out = b"\x89MCAP0\r\n".to_vec();
+        out.extend(rec(0x01, &[s("ros2"), s("test")].concat()));
+        out.extend_from_slice(records);
+        out.extend(rec(0x0F, &0u32.to_le_bytes()));
+        out.extend(rec(0x02, &[0u8; 20]));
+        out.extend_from_slice(b"\x89MCAP0\r\n");
+        out
+    }
+
+    /// The fuzz finding: a record whose string declares 4 GB (here a MetadataIndex, which the
+    /// reader does not need) is read past without allocating; in a record the reader needs it
+    /// is an error naming the record.
+    #[test]
+    fn a_hostile_string_length_allocates_nothing() {
+        let mut index = vec![0x0Du8];
+        let body = [&[0u8; 16][..], &0xFFFF_FF00u32.to_le_bytes()[..], b"m"].concat();
+        index.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        index.extend_from_slice(&body);
+        let info = info_from("index.mcap", &bag_of(&index)[..]).unwrap();
+        assert!(info.topics.is_empty());
+        let mut channel = vec![0x04u8];
+        let body = [
+            &[1u8, 0, 0, 0][..],
+            &0xFFFF_FFF0u32.to_le_bytes()[..],
+            b"/t",
+        ]
+        .concat();
+        channel.extend_from_slice(&(body.len() as u64).to_le_bytes());
+        channel.extend_from_slice(&body);
+        let e = info_from("channel.mcap", &bag_of(&channel)[..]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "channel.mcap: not a valid MCAP file: a Channel record: its topic runs past the record"
+        );
     }
 }
