@@ -270,3 +270,51 @@ fn per_sample_functions_do_not_allocate() {
         "allocating per-sample functions: {allocating:?}"
     );
 }
+
+/// The exact pendular ZMP support area and margin (`PendularAreaSolver`, the per-sample path
+/// of the trial runner) allocates nothing once its workspace exists: cold and warm starts, two
+/// soles on two planes, and an error path.
+#[test]
+fn exact_zmp_area_margin_does_not_allocate() {
+    use copzmp::spatial::{Pose, Rotation};
+    use copzmp::support::{ContactSurface, FrictionPyramid, PendularAreaSolver};
+    let left = ContactSurface::rectangle(
+        Pose::from_parts(
+            Vec3::new(0.0, 0.1, 0.0).into(),
+            Rotation::from_axis_angle(&Vec3::x_axis(), 0.2),
+        ),
+        0.11,
+        0.05,
+        0.6,
+    )
+    .unwrap();
+    let right =
+        ContactSurface::rectangle(Pose::translation(0.05, -0.1, 0.02), 0.11, 0.05, 0.6).unwrap();
+    let stance = [left, right];
+    let plane = Plane::horizontal(0.0);
+    let mut solver = PendularAreaSolver::new();
+    let zmp = Point3::new(0.01, 0.02, 0.0);
+    let n = allocations_in(|| {
+        let mut sum = 0.0;
+        for k in 0..20 {
+            let com = Point3::new(0.002 * k as f64, 0.0, 0.85);
+            if let Ok(m) = solver.margin(&stance, &plane, &com, &zmp, FrictionPyramid::Inner) {
+                sum += m.margin.signed_distance;
+            }
+        }
+        sum
+    });
+    assert_eq!(n, 0, "exact area margin allocated {n} times");
+    let n = allocations_in(|| {
+        solver
+            .margin(
+                &stance,
+                &plane,
+                &Point3::new(0.0, 0.0, -1.0),
+                &zmp,
+                FrictionPyramid::Inner,
+            )
+            .is_err()
+    });
+    assert_eq!(n, 0, "exact area error path allocated {n} times");
+}

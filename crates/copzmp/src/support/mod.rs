@@ -5,9 +5,11 @@
 //!
 //! The support polygon and margins are allocation-free (fixed capacity
 //! [`MAX_POLYGON_VERTICES`]); the ZMP support areas solve linear programs (Clarabel) and
-//! allocate.
+//! allocate, except the exact pendular area of [`PendularAreaSolver`] (warm-started simplex,
+//! allocation-free: the per-sample path).
 
 mod contact_surface;
+mod exact_area;
 mod polygon;
 mod svg;
 mod zmp_area;
@@ -15,6 +17,7 @@ mod zmp_area;
 pub use contact_surface::{
     ContactError, ContactSurface, FrictionPyramid, WrenchGenerator, MAX_CONTACT_VERTICES,
 };
+pub use exact_area::{PendularAreaSolver, EXACT_GAIN};
 pub use polygon::{
     support_polygon_of_contacts, Margin, PlaneFrame, Point2, PolygonError, SupportPolygon, Vec2,
     MAX_POLYGON_VERTICES,

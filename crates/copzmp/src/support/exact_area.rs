@@ -1,0 +1,613 @@
+//! The pendular ZMP support area (Caron, Pham & Nakamura, IEEE T-RO 33(1), 2017) computed
+//! **exactly** and without allocation: the per-sample path of the trial runner.
+//!
+//! The area is the same polygon as [`zmp_support_area`](super::zmp_support_area): the image of
+//! the polytope `{λ ≥ 0 : Σ λ_i (p_i − G) × g_i = 0, n·Σ λ_i g_i = 1}` under
+//! `λ ↦ G − h Σ λ_i g_i` (see the module doc of `zmp_area`). It is a polygon — the projection of
+//! a polytope on a plane — so it has finitely many vertices, each the image of a basic feasible
+//! solution of that LP (4 equality rows). Here:
+//!
+//! - each support-function evaluation `max_z d·z` is solved by a dense **revised primal
+//!   simplex** (Dantzig, *Linear programming and extensions*, 1963; two-phase, Bland's rule after
+//!   repeated degenerate pivots, the 4 × 4 basis re-factorised with partial pivoting at every
+//!   pivot). A simplex optimum is a vertex of the area to rounding, not an interior-point
+//!   approximation;
+//! - the simplex is warm-started from the previous optimal basis, between the directions of one
+//!   area and between samples (consecutive samples of a trial have nearly the same stance and
+//!   CoM, so most LPs take zero or one pivot);
+//! - the polygon is found by the recursive projection of Bretl & Lall (IEEE T-RO 24(4), 2008)
+//!   run **to exhaustion**: an edge is final when the LP along its outward normal gains nothing
+//!   (less than [`EXACT_GAIN`]) over the edge. Every edge of the returned polygon is then a
+//!   support line of the true area and every vertex a point of it: the polygon *is* the area,
+//!   to rounding ([`ZmpArea::tolerance`] reports [`EXACT_GAIN`]).
+//!
+//! The working arrays are allocated once, in [`PendularAreaSolver::new`]; a call allocates
+//! nothing (tested with a counting allocator), including the polygon (fixed capacity).
+//!
+//! Why not the face (H-) representation of the contact wrench cone: it is exact and linear in
+//! the ZMP once built, but on two or more contacts its facets depend on the relative pose of the
+//! contacts (double description of the Minkowski sum), which in measured data changes at every
+//! sample (the soles come from the kinematics of each sample); rebuilding it per sample costs
+//! far more than the few warm-started pivots used here. The one-contact H-representation is used
+//! where it is cheap and pose-independent: the friction usage and CWC margin of each contact
+//! (`support::contact_usage`).
+
+use super::contact_surface::{ContactSurface, FrictionPyramid};
+use super::polygon::{PlaneFrame, Point2, SupportPolygon, Vec2, MAX_POLYGON_VERTICES};
+use super::zmp_area::{SupportMargin, ZmpArea, ZmpAreaError, MAX_GENERATORS};
+use crate::spatial::{Plane, Point3};
+
+/// An edge is final when the LP along its outward normal finds no point farther than this
+/// beyond it, m (1e-10 m: rounding of the simplex on metre-scale coordinates is ~1e-15 m).
+pub const EXACT_GAIN: f64 = 1e-10;
+
+/// LP optima closer than this are one vertex, m.
+const MERGE: f64 = 1e-10;
+
+/// Equality rows of the pendular LP: moment about the CoM (3) and `n·f = 1`.
+const ROWS: usize = 4;
+
+/// Pivots allowed per LP before giving up (a stalled simplex is reported as a solver error;
+/// the LPs of two soles take 0–6).
+const MAX_PIVOTS: usize = 200;
+
+/// Degenerate pivots in a row after which Bland's rule replaces Dantzig's (no cycling).
+const BLAND_AFTER: usize = 8;
+
+/// LPs allowed per area (each edge of the final polygon costs one, each vertex one).
+const MAX_LPS: usize = 4 * MAX_POLYGON_VERTICES;
+
+/// A basic variable: structural column `j`, or the artificial of row `r`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Var {
+    Col(usize),
+    Art(usize),
+}
+
+/// The reusable workspace of the exact pendular area: the LP columns of the current stance and
+/// the simplex state (the last optimal basis, kept to warm-start the next call).
+///
+/// ```
+/// use copzmp::spatial::{Plane, Point3, Pose};
+/// use copzmp::support::{ContactSurface, FrictionPyramid, PendularAreaSolver};
+/// let l = ContactSurface::rectangle(Pose::translation(0.0, 0.1, 0.0), 0.1, 0.05, 10.0).unwrap();
+/// let r = ContactSurface::rectangle(Pose::translation(0.0, -0.1, 0.0), 0.1, 0.05, 10.0).unwrap();
+/// let mut solver = PendularAreaSolver::new();
+/// let area = solver
+///     .area(&[l, r], &Plane::horizontal(0.0), &Point3::new(0.0, 0.0, 0.8), FrictionPyramid::Inner)
+///     .unwrap();
+/// // High friction, flat floor: exactly the hull of the two soles, 0.2 m × 0.3 m.
+/// assert!((area.polygon.area() - 0.06).abs() < 1e-12);
+/// assert_eq!(area.polygon.len(), 4);
+/// ```
+#[derive(Debug, Clone)]
+pub struct PendularAreaSolver {
+    /// Columns of `E` (moment about the CoM, `n·g`), one per generator.
+    cols: Vec<[f64; ROWS]>,
+    /// Columns of `C`: plane coordinates of `−h g_t`.
+    map: Vec<Vec2>,
+    n: usize,
+    basis: [Var; ROWS],
+    binv: [[f64; ROWS]; ROWS],
+    xb: [f64; ROWS],
+    warm: bool,
+    cost: Vec<f64>,
+    lp_count: usize,
+    pivots: usize,
+}
+
+impl Default for PendularAreaSolver {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// `B⁻¹` of the 4 × 4 matrix whose columns are `b`, by Gauss–Jordan elimination with partial
+/// pivoting; `None` when a pivot is below `1e-10` times the largest entry (singular basis).
+fn invert(b: &[[f64; ROWS]; ROWS]) -> Option<[[f64; ROWS]; ROWS]> {
+    // m[r][c]: row r, column c of B (b is given by columns).
+    let mut m = [[0.0; ROWS]; ROWS];
+    let mut scale: f64 = 0.0;
+    for (c, col) in b.iter().enumerate() {
+        for r in 0..ROWS {
+            m[r][c] = col[r];
+            scale = scale.max(col[r].abs());
+        }
+    }
+    if !(scale > 0.0 && scale.is_finite()) {
+        return None;
+    }
+    let mut inv = [[0.0; ROWS]; ROWS];
+    for (i, row) in inv.iter_mut().enumerate() {
+        row[i] = 1.0;
+    }
+    for c in 0..ROWS {
+        let mut p = c;
+        for r in c + 1..ROWS {
+            if m[r][c].abs() > m[p][c].abs() {
+                p = r;
+            }
+        }
+        if m[p][c].abs() <= 1e-10 * scale {
+            return None;
+        }
+        m.swap(c, p);
+        inv.swap(c, p);
+        let d = 1.0 / m[c][c];
+        for k in 0..ROWS {
+            m[c][k] *= d;
+            inv[c][k] *= d;
+        }
+        for r in 0..ROWS {
+            if r != c {
+                let f = m[r][c];
+                if f != 0.0 {
+                    for k in 0..ROWS {
+                        m[r][k] -= f * m[c][k];
+                        inv[r][k] -= f * inv[c][k];
+                    }
+                }
+            }
+        }
+    }
+    Some(inv)
+}
+
+/// Why a simplex solve stopped without an optimum.
+enum LpStop {
+    Unbounded,
+    Stalled,
+}
+
+impl PendularAreaSolver {
+    /// A workspace for stances of up to [`MAX_GENERATORS`] wrench generators (allocates once,
+    /// ~50 KiB).
+    ///
+    /// ```
+    /// use copzmp::support::PendularAreaSolver;
+    /// let solver = PendularAreaSolver::new();
+    /// assert_eq!(solver.lp_count(), 0);
+    /// ```
+    pub fn new() -> Self {
+        Self {
+            cols: vec![[0.0; ROWS]; MAX_GENERATORS],
+            map: vec![Vec2::zeros(); MAX_GENERATORS],
+            n: 0,
+            basis: [Var::Art(0), Var::Art(1), Var::Art(2), Var::Art(3)],
+            binv: [[0.0; ROWS]; ROWS],
+            xb: [0.0; ROWS],
+            warm: false,
+            cost: vec![0.0; MAX_GENERATORS],
+            lp_count: 0,
+            pivots: 0,
+        }
+    }
+
+    /// LPs solved by the last call.
+    ///
+    /// ```
+    /// use copzmp::spatial::{Plane, Point3, Pose};
+    /// use copzmp::support::{ContactSurface, FrictionPyramid, PendularAreaSolver};
+    /// let sole = ContactSurface::rectangle(Pose::identity(), 0.1, 0.05, 1.0).unwrap();
+    /// let mut solver = PendularAreaSolver::new();
+    /// solver.area(&[sole], &Plane::horizontal(0.0), &Point3::new(0.0, 0.0, 0.8), FrictionPyramid::Inner).unwrap();
+    /// assert!(solver.lp_count() >= 7); // 3 + one per edge and per new vertex of a rectangle
+    /// ```
+    pub fn lp_count(&self) -> usize {
+        self.lp_count
+    }
+
+    /// Simplex pivots of the last call (warm starts make it small).
+    ///
+    /// ```
+    /// use copzmp::support::PendularAreaSolver;
+    /// assert_eq!(PendularAreaSolver::new().pivots(), 0);
+    /// ```
+    pub fn pivots(&self) -> usize {
+        self.pivots
+    }
+
+    /// The pendular ZMP support area of `contacts` on `plane` for the CoM at `com` (m, world;
+    /// strictly above the plane), exactly: the same polygon as
+    /// [`zmp_support_area`](super::zmp_support_area) computes to its tolerance (Caron et al.
+    /// 2017, see the module doc), with every vertex and edge of the true area. Allocation-free.
+    ///
+    /// ```
+    /// use copzmp::spatial::{Plane, Point3, Pose};
+    /// use copzmp::support::{ContactSurface, FrictionPyramid, PendularAreaSolver};
+    /// let sole = ContactSurface::rectangle(Pose::identity(), 0.1, 0.05, 1.0).unwrap();
+    /// let mut solver = PendularAreaSolver::new();
+    /// let area = solver.area(&[sole], &Plane::horizontal(0.0), &Point3::new(0.0, 0.0, 0.8), FrictionPyramid::Inner).unwrap();
+    /// assert!((area.polygon.area() - 0.02).abs() < 1e-12);
+    /// ```
+    pub fn area(
+        &mut self,
+        contacts: &[ContactSurface],
+        plane: &Plane,
+        com: &Point3,
+        pyramid: FrictionPyramid,
+    ) -> Result<ZmpArea, ZmpAreaError> {
+        self.lp_count = 0;
+        self.pivots = 0;
+        if !crate::spatial::is_finite3(&com.coords) {
+            return Err(ZmpAreaError::NonFinite { what: "CoM" });
+        }
+        if contacts.is_empty() {
+            return Err(ZmpAreaError::NoContact);
+        }
+        let frame = PlaneFrame::from_plane(plane);
+        let nrm = plane.normal.into_inner();
+        let height = plane.signed_distance(com);
+        if height.is_nan() || height <= 0.0 {
+            return Err(ZmpAreaError::ComNotAbovePlane { height });
+        }
+        let count: usize = contacts.iter().map(|c| c.generator_count()).sum();
+        if count > MAX_GENERATORS {
+            return Err(ZmpAreaError::TooManyGenerators {
+                count,
+                max: MAX_GENERATORS,
+            });
+        }
+        if count != self.n {
+            self.warm = false;
+        }
+        self.n = count;
+        let mut j = 0;
+        let mut finite = true;
+        for c in contacts {
+            for g in c.wrench_generators(pyramid) {
+                let m = g.moment_about(com); // Σ λ (p − G) × g = 0: the line passes through G
+                let col = [m.x, m.y, m.z, g.force.dot(&nrm)]; // n·f = 1
+                let t = frame.vector_to_plane(&g.force) * -height; // Z = G − h f
+                finite &= col.iter().all(|v| v.is_finite()) && t.x.is_finite() && t.y.is_finite();
+                self.cols[j] = col;
+                self.map[j] = t;
+                j += 1;
+            }
+        }
+        if !finite {
+            return Err(ZmpAreaError::NonFinite {
+                what: "contact geometry",
+            });
+        }
+        self.feasible_basis()?;
+        let z0 = frame.to_plane(com);
+
+        // Exhaustive Bretl–Lall projection, fixed capacity.
+        let mut verts = [Point2::origin(); MAX_POLYGON_VERTICES];
+        let mut done = [false; MAX_POLYGON_VERTICES];
+        let mut len = 0;
+        for k in 0..3 {
+            let angle = k as f64 * 2.0 * core::f64::consts::PI / 3.0;
+            let p = self.support(&Vec2::new(angle.cos(), angle.sin()), &z0)?;
+            if len == 0 || (verts[len - 1] - p).norm() > MERGE {
+                verts[len] = p;
+                len += 1;
+            }
+        }
+        if len > 1 && (verts[0] - verts[len - 1]).norm() <= MERGE {
+            len -= 1;
+        }
+        if len == 1 {
+            done[0] = true;
+        }
+        while let Some(i) = done[..len].iter().position(|d| !d) {
+            let jn = (i + 1) % len;
+            let (a, b) = (verts[i], verts[jn]);
+            let ab = b - a;
+            let l = ab.norm();
+            if l <= MERGE {
+                done[i] = true;
+                continue;
+            }
+            if self.lp_count >= MAX_LPS {
+                return Err(ZmpAreaError::Solver {
+                    status: "exact area: LP budget exhausted".into(),
+                });
+            }
+            let d = Vec2::new(ab.y, -ab.x) / l; // outward normal, counter-clockwise polygon
+            let v = self.support(&d, &z0)?;
+            let gain = d.dot(&(v - a));
+            let distinct = (v - a).norm() > MERGE && (v - b).norm() > MERGE;
+            if gain > EXACT_GAIN && distinct {
+                if len == MAX_POLYGON_VERTICES {
+                    return Err(ZmpAreaError::Solver {
+                        status: "exact area: more vertices than the polygon capacity".into(),
+                    });
+                }
+                verts.copy_within(i + 1..len, i + 2);
+                done.copy_within(i + 1..len, i + 2);
+                verts[i + 1] = v;
+                done[i] = false;
+                done[i + 1] = false;
+                len += 1;
+            } else {
+                done[i] = true;
+            }
+        }
+        let polygon = SupportPolygon::from_plane_points(&frame, &verts[..len])?;
+        Ok(ZmpArea {
+            polygon,
+            tolerance: EXACT_GAIN,
+            lp_count: self.lp_count,
+        })
+    }
+
+    /// [`PendularAreaSolver::area`] and the signed margin of `point` (m, world, projected
+    /// orthogonally on the plane) to it, positive inside ([`SupportPolygon::margin`]): what
+    /// [`zmp_support_margin`](super::zmp_support_margin) gives, exactly and without allocation.
+    ///
+    /// ```
+    /// use copzmp::spatial::{Plane, Point3, Pose};
+    /// use copzmp::support::{ContactSurface, FrictionPyramid, PendularAreaSolver};
+    /// let sole = ContactSurface::rectangle(Pose::identity(), 0.1, 0.05, 1.0).unwrap();
+    /// let mut solver = PendularAreaSolver::new();
+    /// let m = solver.margin(&[sole], &Plane::horizontal(0.0), &Point3::new(0.0, 0.0, 0.8),
+    ///     &Point3::new(0.05, 0.0, 0.0), FrictionPyramid::Inner).unwrap();
+    /// assert!((m.margin.signed_distance - 0.05).abs() < 1e-12);
+    /// ```
+    pub fn margin(
+        &mut self,
+        contacts: &[ContactSurface],
+        plane: &Plane,
+        com: &Point3,
+        point: &Point3,
+        pyramid: FrictionPyramid,
+    ) -> Result<SupportMargin, ZmpAreaError> {
+        if !crate::spatial::is_finite3(&point.coords) {
+            return Err(ZmpAreaError::NonFinite { what: "point" });
+        }
+        let area = self.area(contacts, plane, com, pyramid)?;
+        Ok(SupportMargin {
+            margin: area.margin_of(point),
+            area,
+        })
+    }
+
+    #[inline]
+    fn column(&self, v: Var) -> [f64; ROWS] {
+        match v {
+            Var::Col(j) => self.cols[j],
+            Var::Art(r) => {
+                let mut e = [0.0; ROWS];
+                e[r] = 1.0;
+                e
+            }
+        }
+    }
+
+    /// Re-factorises the basis; `false` when it is singular.
+    fn refactor(&mut self) -> bool {
+        let b = [
+            self.column(self.basis[0]),
+            self.column(self.basis[1]),
+            self.column(self.basis[2]),
+            self.column(self.basis[3]),
+        ];
+        match invert(&b) {
+            Some(inv) => {
+                self.binv = inv;
+                // x_B = B⁻¹ e, e = (0, 0, 0, 1): the last column of B⁻¹.
+                for r in 0..ROWS {
+                    self.xb[r] = self.binv[r][ROWS - 1];
+                }
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// A primal feasible basis: the previous one when it still is (warm start), else phase 1.
+    fn feasible_basis(&mut self) -> Result<(), ZmpAreaError> {
+        if self.warm
+            && self.refactor()
+            && self.xb.iter().all(|x| *x >= -1e-12)
+            && self
+                .basis
+                .iter()
+                .zip(&self.xb)
+                .all(|(v, x)| matches!(v, Var::Col(_)) || x.abs() <= 1e-12)
+        {
+            for x in &mut self.xb {
+                *x = x.max(0.0);
+            }
+            return Ok(());
+        }
+        self.warm = false;
+        self.basis = [Var::Art(0), Var::Art(1), Var::Art(2), Var::Art(3)];
+        if !self.refactor() {
+            return Err(ZmpAreaError::Solver {
+                status: "exact area: singular initial basis".into(),
+            });
+        }
+        // Phase 1: maximise −Σ artificials.
+        for c in &mut self.cost[..self.n] {
+            *c = 0.0;
+        }
+        match self.simplex(true) {
+            Ok(()) => {}
+            Err(LpStop::Unbounded) => {
+                return Err(ZmpAreaError::Solver {
+                    status: "exact area: unbounded phase 1".into(),
+                })
+            }
+            Err(LpStop::Stalled) => {
+                return Err(ZmpAreaError::Solver {
+                    status: "exact area: phase 1 stalled".into(),
+                })
+            }
+        }
+        let infeasibility: f64 = self
+            .basis
+            .iter()
+            .zip(&self.xb)
+            .filter(|(v, _)| matches!(v, Var::Art(_)))
+            .map(|(_, x)| x.abs())
+            .sum();
+        if infeasibility > 1e-9 {
+            return Err(ZmpAreaError::Infeasible);
+        }
+        self.warm = true;
+        Ok(())
+    }
+
+    /// Primal simplex from the current feasible basis. Phase 1: cost −1 on the artificials,
+    /// structural costs in `self.cost` (zero). Phase 2: `self.cost`, artificials at cost 0 and
+    /// never entering; a basic artificial (left at zero by phase 1 in a redundant or degenerate
+    /// row) leaves as soon as the entering column touches its row, so it stays at zero.
+    fn simplex(&mut self, phase1: bool) -> Result<(), LpStop> {
+        let cmax = self.cost[..self.n]
+            .iter()
+            .fold(if phase1 { 1.0 } else { 0.0 }, |m: f64, c| m.max(c.abs()));
+        let eps_d = 1e-12 * cmax.max(1e-300);
+        let mut degenerate = 0;
+        for _ in 0..MAX_PIVOTS {
+            // y = c_B B⁻¹.
+            let mut y = [0.0; ROWS];
+            for (i, v) in self.basis.iter().enumerate() {
+                let cb = match v {
+                    Var::Col(j) => self.cost[*j],
+                    Var::Art(_) => {
+                        if phase1 {
+                            -1.0
+                        } else {
+                            0.0
+                        }
+                    }
+                };
+                if cb != 0.0 {
+                    for k in 0..ROWS {
+                        y[k] += cb * self.binv[i][k];
+                    }
+                }
+            }
+            // Pricing: Dantzig (largest reduced cost), Bland (smallest index) when cycling.
+            let bland = degenerate >= BLAND_AFTER;
+            let mut entering = None;
+            let mut best = eps_d;
+            for j in 0..self.n {
+                let a = &self.cols[j];
+                let r = self.cost[j] - (y[0] * a[0] + y[1] * a[1] + y[2] * a[2] + y[3] * a[3]);
+                if r > best && !self.basis.contains(&Var::Col(j)) {
+                    entering = Some(j);
+                    if bland {
+                        break;
+                    }
+                    best = r;
+                }
+            }
+            let Some(q) = entering else {
+                return Ok(());
+            };
+            // u = B⁻¹ a_q, ratio test.
+            let a = self.cols[q];
+            let mut u = [0.0; ROWS];
+            for (r, ur) in u.iter_mut().enumerate() {
+                *ur = (0..ROWS).map(|k| self.binv[r][k] * a[k]).sum();
+            }
+            let umax = u.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let eps_p = 1e-9 * umax.max(1.0);
+            let mut leave: Option<(usize, f64)> = None;
+            for r in 0..ROWS {
+                let artificial = matches!(self.basis[r], Var::Art(_));
+                let blocks = if artificial && !phase1 {
+                    u[r].abs() > eps_p
+                } else {
+                    u[r] > eps_p
+                };
+                if !blocks {
+                    continue;
+                }
+                let t = if artificial && !phase1 {
+                    0.0
+                } else {
+                    self.xb[r].max(0.0) / u[r]
+                };
+                let better = match leave {
+                    None => true,
+                    Some((l, tl)) => {
+                        if t < tl - 1e-15 {
+                            true
+                        } else if t <= tl + 1e-15 {
+                            // Tie: the larger pivot (stability), or Bland's lowest variable.
+                            if bland {
+                                self.var_index(self.basis[r]) < self.var_index(self.basis[l])
+                            } else {
+                                u[r].abs() > u[l].abs()
+                            }
+                        } else {
+                            false
+                        }
+                    }
+                };
+                if better {
+                    leave = Some((r, t));
+                }
+            }
+            let Some((r, t)) = leave else {
+                return Err(LpStop::Unbounded);
+            };
+            let old = self.basis[r];
+            self.basis[r] = Var::Col(q);
+            self.pivots += 1;
+            if !self.refactor() {
+                // Numerically singular: undo and stop (reported as a solver failure).
+                self.basis[r] = old;
+                self.refactor();
+                return Err(LpStop::Stalled);
+            }
+            for x in &mut self.xb {
+                if *x < 0.0 {
+                    *x = 0.0;
+                }
+            }
+            if t <= 1e-15 {
+                degenerate += 1;
+            } else {
+                degenerate = 0;
+            }
+        }
+        Err(LpStop::Stalled)
+    }
+
+    fn var_index(&self, v: Var) -> usize {
+        match v {
+            Var::Col(j) => j,
+            Var::Art(r) => MAX_GENERATORS + r,
+        }
+    }
+
+    /// The point of the area farthest along `d` (plane coordinates), warm-started.
+    fn support(&mut self, d: &Vec2, z0: &Point2) -> Result<Point2, ZmpAreaError> {
+        for j in 0..self.n {
+            self.cost[j] = self.map[j].dot(d);
+        }
+        self.lp_count += 1;
+        match self.simplex(false) {
+            Ok(()) => {}
+            Err(LpStop::Unbounded) => {
+                self.warm = false;
+                return Err(ZmpAreaError::Unbounded);
+            }
+            Err(LpStop::Stalled) => {
+                self.warm = false;
+                return Err(ZmpAreaError::Solver {
+                    status: "exact area: simplex stalled".into(),
+                });
+            }
+        }
+        let mut z = *z0;
+        for (v, x) in self.basis.iter().zip(&self.xb) {
+            if let Var::Col(j) = v {
+                z += self.map[*j] * *x;
+            }
+        }
+        if !(z.x.is_finite() && z.y.is_finite()) {
+            self.warm = false;
+            return Err(ZmpAreaError::Solver {
+                status: "exact area: non-finite solution".into(),
+            });
+        }
+        Ok(z)
+    }
+}
