@@ -262,3 +262,251 @@ fn zmp_area_margin_on_flat_ground_is_the_footprint_margin() {
         Err(Status::NoFriction)
     );
 }
+
+/// The analysis's ZMP support-area margin (exact, `PendularAreaSolver`) against the Clarabel LP
+/// path with its default settings (the reference, `support::zmp_support_margin`) on every 7th
+/// sample of the bundled trials (every sample: `cargo run --release -p copzmp-bench --example
+/// exact_area_trials`, figures in docs/benchmarks.md): equal within the LP's achieved tolerance
+/// plus 1e-6 m. The largest difference is printed.
+#[test]
+fn exact_zmp_area_margin_equals_the_lp_on_every_sample_of_the_bundled_trials() {
+    use copzmp::analysis::batch::pipeline_for;
+    use copzmp::support::{zmp_support_margin, ContactSurface, Point2, ZmpAreaSettings};
+    for name in ["flat", "stair", "slope"] {
+        let Ok(trial) = Trial::read(&examples().join(format!("{name}.toml"))) else {
+            println!("skipped: examples/{name}.toml not found");
+            continue;
+        };
+        let rec = Recording::load(&trial).unwrap();
+        let p = pipeline_for(&rec, true);
+        let (mut worst, mut compared, mut dcm_compared) = (0.0f64, 0, 0);
+        p.run::<()>(&rec, |s, _, ws| {
+            let Ok(exact) = s.zmp_area_margin else {
+                return Ok(());
+            };
+            if s.index % 7 != 0 {
+                return Ok(());
+            }
+            let mut stance = vec![];
+            for (i, c) in trial.contacts.iter().enumerate() {
+                if s.loaded & (1 << i) != 0 {
+                    let v: Vec<Point2> = c
+                        .footprint
+                        .iter()
+                        .map(|v| Point2::new(v[0], v[1]))
+                        .collect();
+                    stance.push(
+                        ContactSurface::polygon(ws.soles[i].unwrap(), &v, c.friction.unwrap())
+                            .unwrap(),
+                    );
+                }
+            }
+            let com = ws.gravito_inertial.unwrap().point;
+            let lp = zmp_support_margin(
+                &stance,
+                &s.plane,
+                &com,
+                &s.zmp.unwrap(),
+                &ZmpAreaSettings::default(),
+            )
+            .unwrap();
+            let d = (exact - lp.margin.signed_distance).abs();
+            assert!(
+                d <= lp.area.tolerance + 1e-6,
+                "{name} t = {}: exact {exact}, LP {} (tolerance {})",
+                s.time,
+                lp.margin.signed_distance,
+                lp.area.tolerance
+            );
+            if let (Ok(dcm), Ok(m)) = (s.dcm, s.dcm_area_margin) {
+                let l = lp.area.margin_of(&dcm).signed_distance;
+                assert!((m - l).abs() <= lp.area.tolerance + 1e-6);
+                dcm_compared += 1;
+            }
+            worst = worst.max(d);
+            compared += 1;
+            Ok(())
+        })
+        .unwrap();
+        println!("{name}: {compared} samples, largest |exact − LP| = {worst:.3e} m");
+        assert!(
+            compared > rec.samples() / 14,
+            "{name}: {compared} samples compared"
+        );
+        assert!(
+            dcm_compared > rec.samples() / 14,
+            "{name}: {dcm_compared} DCM samples"
+        );
+    }
+}
+
+/// `Pipeline::run` with everything on (exact ZMP support area, capture point, friction usage
+/// and CWC margins) allocates nothing between one sample and the next.
+#[test]
+fn the_full_run_allocates_nothing_per_sample() {
+    use copzmp::analysis::batch::pipeline_for;
+    let Ok(trial) = Trial::read(&examples().join("slope.toml")) else {
+        println!("skipped: examples/slope.toml not found");
+        return;
+    };
+    let rec = Recording::load(&trial).unwrap();
+    let p = pipeline_for(&rec, true);
+    let mut counts = Vec::with_capacity(rec.samples());
+    let mut areas = 0;
+    p.run::<()>(&rec, |s, c, _| {
+        counts.push(allocations());
+        areas += usize::from(s.zmp_area_margin.is_ok());
+        assert!(c.iter().any(|c| c.friction_usage.is_ok()) || s.loaded == 0);
+        Ok(())
+    })
+    .unwrap();
+    let grew = counts.windows(2).filter(|w| w[1] != w[0]).count();
+    assert_eq!(grew, 0, "{grew} samples allocated");
+    assert!(areas > rec.samples() / 2, "{areas} areas computed");
+}
+
+/// Friction usage, CWC margin and the capture point through the pipeline, by hand: one foot on
+/// the floor carrying 400 N with 100 N of friction at its centre, μ = 0.5; a CoM at 0.8 m moving
+/// at 0.2 m/s.
+#[test]
+fn usage_and_capture_point_columns_by_hand() {
+    use copzmp::balance::{gravito_inertial_wrench, STANDARD_GRAVITY};
+    let floor = Plane::horizontal(0.0);
+    let p = Pipeline::with_footprints(vec![floor], vec![foot()], 5.0)
+        .with_friction(vec![Some(0.5)])
+        .with_zmp_area(vec![Some(0.5)]);
+    let soles = [Some(Pose::translation(0.0, 0.1, 0.0))];
+    let w = Ok(Wrench::force_at(
+        Vec3::new(100.0, 0.0, 400.0),
+        Point3::new(0.0, 0.1, 0.0),
+    ));
+    let gi = Ok(gravito_inertial_wrench(
+        40.0,
+        Point3::new(0.0, 0.1, 0.8),
+        Vec3::new(2.5, 0.0, 0.0),
+        Vec3::zeros(),
+        STANDARD_GRAVITY,
+    ));
+    let mut contacts = [ContactResult::EMPTY; 1];
+    let mut reference = floor;
+    let s = p.sample(
+        0,
+        0.0,
+        &[w],
+        &gi,
+        &soles,
+        None,
+        &mut contacts,
+        &mut reference,
+    );
+    let c = contacts[0];
+    assert!((c.friction_usage.unwrap() - 0.5).abs() < 1e-12);
+    // Inner pyramid μ' = 0.354 > 100/400: inside the cone.
+    assert!(c.cwc_margin.unwrap() > 0.0);
+    let v = Ok(Vec3::new(0.2, 0.0, 0.0));
+    let (dcm, margin) = p.capture_point(&s, &soles, &gi, &v);
+    let x = 0.2 * (0.8f64 / 9.81).sqrt();
+    assert!((dcm.unwrap().x - x).abs() < 1e-12 && dcm.unwrap().z == 0.0);
+    assert!((margin.unwrap() - (0.1 - x).min(0.05)).abs() < 1e-12);
+    // Unloaded: the CoP's status; no friction: no_friction.
+    let light = Ok(Wrench::force_at(
+        Vec3::new(0.0, 0.0, 1.0),
+        Point3::new(0.0, 0.1, 0.0),
+    ));
+    p.sample(
+        0,
+        0.0,
+        &[light],
+        &gi,
+        &soles,
+        None,
+        &mut contacts,
+        &mut reference,
+    );
+    assert_eq!(contacts[0].friction_usage, Err(Status::NoContact));
+    let q = Pipeline::with_footprints(vec![floor], vec![foot()], 5.0).with_friction(vec![None]);
+    q.sample(
+        0,
+        0.0,
+        &[w],
+        &gi,
+        &soles,
+        None,
+        &mut contacts,
+        &mut reference,
+    );
+    assert_eq!(contacts[0].friction_usage, Err(Status::NoFriction));
+    let r = Pipeline::with_footprints(vec![floor], vec![foot()], 5.0);
+    r.sample(
+        0,
+        0.0,
+        &[w],
+        &gi,
+        &soles,
+        None,
+        &mut contacts,
+        &mut reference,
+    );
+    assert_eq!(contacts[0].cwc_margin, Err(Status::NotRequested));
+    // Slipping: 250 N tangential.
+    let slip = Ok(Wrench::force_at(
+        Vec3::new(0.0, 250.0, 400.0),
+        Point3::new(0.0, 0.1, 0.0),
+    ));
+    p.sample(
+        0,
+        0.0,
+        &[slip],
+        &gi,
+        &soles,
+        None,
+        &mut contacts,
+        &mut reference,
+    );
+    assert!((contacts[0].friction_usage.unwrap() - 1.25).abs() < 1e-12);
+    assert!(contacts[0].cwc_margin.unwrap() < 0.0);
+}
+
+/// A slipping contact (friction usage > 1) is counted and flagged in the CLI summary; the worst
+/// usage and CWC margin instants are reported.
+#[test]
+fn slipping_is_flagged_in_the_summary() {
+    let names = vec!["left".to_string()];
+    let time = [0.0, 0.01, 0.02];
+    let mut b = SummaryBuilder::new("slip", "", "slip.toml", &time, &names);
+    let p = Pipeline::with_footprints(vec![Plane::horizontal(0.0)], vec![foot()], 5.0)
+        .with_friction(vec![Some(0.5)]);
+    let soles = [Some(Pose::identity())];
+    let mut contacts = [ContactResult::EMPTY; 1];
+    let mut reference = Plane::horizontal(0.0);
+    for (i, (t, ft)) in [(0.0, 50.0), (0.01, 300.0), (0.02, 260.0)]
+        .into_iter()
+        .enumerate()
+    {
+        let w = Ok(Wrench::force_at(
+            Vec3::new(ft, 0.0, 400.0),
+            Point3::origin(),
+        ));
+        let s = p.sample(
+            i,
+            t,
+            &[w],
+            &Err(Status::NoBody),
+            &soles,
+            None,
+            &mut contacts,
+            &mut reference,
+        );
+        b.add(&s, &contacts);
+    }
+    let summary = b.finish();
+    let c = &summary.contacts[0];
+    assert_eq!(c.slipping_samples, 2);
+    assert_eq!(c.first_slip_time, Some(0.01));
+    let u = c.max_friction_usage.unwrap();
+    assert!((u.max - 1.5).abs() < 1e-12 && u.time == 0.01);
+    assert_eq!(c.min_cwc_margin.unwrap().time, 0.01);
+    let text = summary.to_text();
+    assert!(text.contains("SLIPPING: left"), "{text}");
+    assert!(text.contains("friction usage"), "{text}");
+}

@@ -108,7 +108,13 @@ pub fn pipeline_for(recording: &Recording, zmp_area: bool) -> Pipeline {
         recording.contact_planes.clone(),
         trial.contacts.iter().map(|c| c.footprint.clone()).collect(),
         trial.min_normal_force,
-    );
+    )
+    .with_gravity(trial.gravity);
+    let pipeline = if trial.contacts.iter().any(|c| c.friction.is_some()) {
+        pipeline.with_friction(trial.contacts.iter().map(|c| c.friction).collect())
+    } else {
+        pipeline
+    };
     if zmp_area && trial.contacts.iter().any(|c| c.friction.is_some()) {
         pipeline.with_zmp_area(trial.contacts.iter().map(|c| c.friction).collect())
     } else {

@@ -113,6 +113,8 @@ impl From<Undefined> for Status {
             Undefined::NonFinite { .. } => Status::NonFinite,
             Undefined::OpposedPlanes { .. } => Status::OpposedPlanes,
             Undefined::WeightOutOfRange { .. } => Status::WeightOutOfRange,
+            // The capture point of a CoM on or below the plane: no pendulum height.
+            Undefined::ComNotAbovePlane { .. } => Status::NotApplicable,
             #[allow(unreachable_patterns)] // `Undefined` is non-exhaustive: new kinds land here
             _ => Status::NonFinite,
         }

@@ -11,17 +11,21 @@ use super::summary::Summary;
 use crate::io::atomic::write_atomically;
 
 /// Columns of each contact, after its name and a dot (`left.normal_force`, …).
-pub const CONTACT_COLUMNS: [&str; 6] = [
+pub const CONTACT_COLUMNS: [&str; 10] = [
     "normal_force",
     "loaded",
     "cop.x",
     "cop.y",
     "cop.z",
     "cop.status",
+    "friction_usage",
+    "friction_usage.status",
+    "cwc_margin",
+    "cwc_margin.status",
 ];
 
 /// Columns after the per-contact ones.
-pub const SAMPLE_COLUMNS: [&str; 31] = [
+pub const SAMPLE_COLUMNS: [&str; 39] = [
     "cop.x",
     "cop.y",
     "cop.z",
@@ -53,6 +57,14 @@ pub const SAMPLE_COLUMNS: [&str; 31] = [
     "margin.status",
     "zmp_area_margin",
     "zmp_area_margin.status",
+    "dcm.x",
+    "dcm.y",
+    "dcm.z",
+    "dcm.status",
+    "dcm_margin",
+    "dcm_margin.status",
+    "dcm_area_margin",
+    "dcm_area_margin.status",
 ];
 
 /// The header of the time-series CSV for contacts `contact_names`.
@@ -61,7 +73,8 @@ pub const SAMPLE_COLUMNS: [&str; 31] = [
 /// use copzmp::analysis::output::header;
 /// let h = header(&["left".to_string()]);
 /// assert!(h.starts_with("time,phase,terrain,loaded,left.normal_force,"));
-/// assert!(h.ends_with("margin,margin.status,zmp_area_margin,zmp_area_margin.status"));
+/// assert!(h.contains("left.friction_usage,left.friction_usage.status,left.cwc_margin,"));
+/// assert!(h.ends_with("dcm_margin,dcm_margin.status,dcm_area_margin,dcm_area_margin.status"));
 /// ```
 pub fn header(contact_names: &[String]) -> String {
     let mut cols: Vec<String> = vec![
@@ -135,6 +148,8 @@ pub fn write_row(
             Err(_) => empty(w, 3)?,
         }
         write!(w, ",{}", status_code(&c.cop))?;
+        value(w, &c.friction_usage)?;
+        value(w, &c.cwc_margin)?;
     }
     match &s.cop {
         Ok(c) => {
@@ -186,11 +201,29 @@ pub fn write_row(
         Err(_) => empty(w, 1)?,
     }
     write!(w, ",{}", status_code(&s.margin))?;
-    match &s.zmp_area_margin {
+    value(w, &s.zmp_area_margin)?;
+    match &s.dcm {
+        Ok(p) => {
+            num(w, p.x)?;
+            num(w, p.y)?;
+            num(w, p.z)?;
+        }
+        Err(_) => empty(w, 3)?,
+    }
+    write!(w, ",{}", status_code(&s.dcm))?;
+    value(w, &s.dcm_margin)?;
+    value(w, &s.dcm_area_margin)?;
+    writeln!(w)
+}
+
+/// A value column and its status column.
+#[inline]
+fn value(w: &mut impl Write, v: &Result<f64, super::Status>) -> io::Result<()> {
+    match v {
         Ok(m) => num(w, *m)?,
         Err(_) => empty(w, 1)?,
     }
-    writeln!(w, ",{}", status_code(&s.zmp_area_margin))
+    write!(w, ",{}", status_code(v))
 }
 
 /// Writes `summary.json` atomically.

@@ -2,7 +2,8 @@
 //! lie on one plane, otherwise the paper's pseudo-CoP-ZMP (eqs. 25–35) with Honda's virtual ZMP
 //! (eqs. 23–24) beside it and the angle by which each violates the CoP-ZMP condition; the model
 //! ZMP on the same (virtual) plane (eq. 20); their distance and the Newton–Euler residuals
-//! (eqs. 18, 22).
+//! (eqs. 18, 22); the support margins (polygon, exact pendular ZMP support area), the capture
+//! point and its margins, and the friction usage and CWC margin of each loaded contact.
 //!
 //! [`Pipeline`] is immutable (built once per trial); [`Pipeline::sample`] writes the per-contact
 //! results into a caller's buffer and returns a fixed-size [`SampleResult`]: no allocation per
@@ -12,11 +13,16 @@ use super::phase::{double_support_intervals, DoubleSupport, Phase};
 use super::source::{Recording, Workspace};
 use super::Status;
 use crate::balance::{
-    center_of_pressure, coincidence, moment_normal_angle, pseudo_cop_zmp, virtual_plane,
-    virtual_zmp_honda, zero_moment_point, PlaneContact, TerrainCase, VirtualZmpHonda,
+    capture_point, center_of_pressure, coincidence, moment_normal_angle, pseudo_cop_zmp,
+    virtual_plane, virtual_zmp_honda, zero_moment_point, PlaneContact, TerrainCase,
+    VirtualZmpHonda,
 };
 use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
-use crate::support::{PlaneFrame, SupportPolygon};
+use crate::support::{
+    friction_usage, zmp_support_area, ContactSurface, ContactWrenchCone, FrictionPyramid,
+    PendularAreaSolver, PlaneFrame, Point2, SupportPolygon, ZmpArea, ZmpAreaError, ZmpAreaSettings,
+    MAX_CONTACT_VERTICES,
+};
 
 /// The per-contact part of a sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -28,6 +34,16 @@ pub struct ContactResult {
     pub cop: Result<Point3, Status>,
     /// Whether the contact is loaded (its CoP is defined).
     pub loaded: bool,
+    /// `|f_t| / (μ f_n)` on the contact's surface plane, circular Coulomb cone
+    /// (`support::friction_usage`): > 1 slips. [`Status::NotRequested`] when the pipeline has no
+    /// friction ([`Pipeline::with_friction`]), [`Status::NoFriction`] for a contact without one,
+    /// the CoP's status when unloaded.
+    pub friction_usage: Result<f64, Status>,
+    /// Signed margin of the measured wrench to the contact's wrench cone (face representation in
+    /// the sole frame, inner pyramid; `support::ContactWrenchCone::slack` over the normal force):
+    /// > 0 inside. [`Status::NotApplicable`] when the cone has no faces (a point or segment
+    /// footprint, zero friction, more than `MAX_CWC_GENERATORS` generators).
+    pub cwc_margin: Result<f64, Status>,
 }
 
 impl ContactResult {
@@ -36,6 +52,8 @@ impl ContactResult {
         normal_force: Err(Status::MissingData),
         cop: Err(Status::MissingData),
         loaded: false,
+        friction_usage: Err(Status::NotRequested),
+        cwc_margin: Err(Status::NotRequested),
     };
 }
 
@@ -119,19 +137,42 @@ pub struct SampleResult {
     /// Signed distance of the model ZMP to the edge of the pendular ZMP support area (Caron et
     /// al. 2017, with friction), m (> 0 inside); see [`Pipeline::zmp_area_margin`].
     pub zmp_area_margin: Result<f64, Status>,
+    /// The instantaneous capture point (DCM `ξ = c + ċ/ω`, `ω = √(g/h)`, `h` the CoM height
+    /// above [`SampleResult::plane`]) projected on that plane, m, world
+    /// ([`crate::balance::capture_point`]).
+    pub dcm: Result<Point3, Status>,
+    /// Signed distance of the capture point to the edge of the support polygon, m (> 0 inside).
+    pub dcm_margin: Result<f64, Status>,
+    /// Signed distance of the capture point to the edge of the pendular ZMP support area, m.
+    pub dcm_area_margin: Result<f64, Status>,
 }
 
 /// The immutable per-trial part of the pipeline: the contacts' planes and the threshold.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pipeline {
-    /// Compute the ZMP support-area margin in [`Pipeline::run`] (LPs per sample).
+    /// Compute the ZMP support-area margin in [`Pipeline::run`].
     zmp_area: Option<Vec<Option<f64>>>,
+    /// Per contact, with [`Pipeline::with_friction`]: its frictional surface in its own frame
+    /// and the faces of its wrench cone, or why there is none. Empty without friction.
+    surfaces: Vec<Result<ContactModel, Status>>,
+    /// Coulomb coefficient of each contact ([`Pipeline::with_friction`]).
+    friction: Vec<Option<f64>>,
+    /// Gravity, m/s², world (for the capture point).
+    gravity: Vec3,
     planes: Vec<Plane>,
     /// Footprint polygon of each contact, sole frame (z = 0), m; empty when not given.
     footprints: Vec<Vec<[f64; 2]>>,
     /// For each contact, the lowest index of a contact on the same plane.
     plane_group: Vec<usize>,
     min_normal_force: f64,
+}
+
+/// A contact with friction: its surface (footprint, friction; pose set per sample) and its
+/// wrench cone's faces (or why they are missing).
+#[derive(Debug, Clone, PartialEq)]
+struct ContactModel {
+    surface: ContactSurface,
+    cone: Option<ContactWrenchCone>,
 }
 
 /// One plane's share of a sample: the total wrench of its loaded contacts.
@@ -183,6 +224,9 @@ impl Pipeline {
         }
         Self {
             zmp_area: None,
+            surfaces: Vec::new(),
+            friction: Vec::new(),
+            gravity: crate::balance::STANDARD_GRAVITY,
             planes,
             footprints,
             plane_group,
@@ -201,7 +245,61 @@ impl Pipeline {
     /// assert_eq!(p.contacts(), 1);
     /// ```
     pub fn with_zmp_area(mut self, friction: Vec<Option<f64>>) -> Self {
+        self = self.with_friction(friction.clone());
         self.zmp_area = Some(friction);
+        self
+    }
+
+    /// The same pipeline with the Coulomb coefficient of each contact (`None`: none given), for
+    /// the friction usage and the CWC margin of each loaded contact (the ZMP support area is
+    /// [`Pipeline::with_zmp_area`]). Builds each contact's wrench cone once.
+    ///
+    /// ```
+    /// use copzmp::analysis::Pipeline;
+    /// use copzmp::spatial::Plane;
+    /// let square = vec![[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]];
+    /// let p = Pipeline::with_footprints(vec![Plane::horizontal(0.0)], vec![square], 5.0)
+    ///     .with_friction(vec![Some(0.8)]);
+    /// assert_eq!(p.contacts(), 1);
+    /// ```
+    pub fn with_friction(mut self, friction: Vec<Option<f64>>) -> Self {
+        self.friction = friction.clone();
+        self.surfaces = (0..self.planes.len())
+            .map(|i| {
+                let mu = friction
+                    .get(i)
+                    .copied()
+                    .flatten()
+                    .ok_or(Status::NoFriction)?;
+                let footprint = self.footprints.get(i).filter(|f| !f.is_empty());
+                let footprint = footprint.ok_or(Status::NoFootprint)?;
+                if footprint.len() > MAX_CONTACT_VERTICES {
+                    return Err(Status::AreaFailed);
+                }
+                let mut v = [Point2::origin(); MAX_CONTACT_VERTICES];
+                for (d, s) in v.iter_mut().zip(footprint) {
+                    *d = Point2::new(s[0], s[1]);
+                }
+                let surface = ContactSurface::polygon(Pose::identity(), &v[..footprint.len()], mu)
+                    .map_err(|_| Status::AreaFailed)?;
+                let cone = ContactWrenchCone::of_contact(&surface, FrictionPyramid::Inner).ok();
+                Ok(ContactModel { surface, cone })
+            })
+            .collect();
+        self
+    }
+
+    /// The same pipeline with gravity `gravity` (m/s², world; default
+    /// [`crate::balance::STANDARD_GRAVITY`]), for the capture point's `ω = √(|g|/h)`.
+    ///
+    /// ```
+    /// use copzmp::analysis::Pipeline;
+    /// use copzmp::spatial::{Plane, Vec3};
+    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0).with_gravity(Vec3::new(0.0, 0.0, -1.62));
+    /// assert_eq!(p.contacts(), 1);
+    /// ```
+    pub fn with_gravity(mut self, gravity: Vec3) -> Self {
+        self.gravity = gravity;
         self
     }
 
@@ -229,6 +327,7 @@ impl Pipeline {
                     normal_force: Err(*s),
                     cop: Err(*s),
                     loaded: false,
+                    ..ContactResult::EMPTY
                 }
             }
         };
@@ -239,6 +338,7 @@ impl Pipeline {
                 normal_force: Ok(normal_force),
                 cop: Ok(c.point),
                 loaded: true,
+                ..ContactResult::EMPTY
             },
             Err(e) => ContactResult {
                 normal_force: if normal_force.is_finite() {
@@ -248,8 +348,65 @@ impl Pipeline {
                 },
                 cop: Err(e.into()),
                 loaded: false,
+                ..ContactResult::EMPTY
             },
         }
+    }
+
+    /// The friction usage and CWC margin of contact `i` (see [`ContactResult`]) under its wrench
+    /// `w`, with its sole pose `sole` when known. Allocation-free.
+    #[inline]
+    fn usage(
+        &self,
+        i: usize,
+        w: &Result<Wrench, Status>,
+        c: &ContactResult,
+        sole: Option<Pose>,
+    ) -> (Result<f64, Status>, Result<f64, Status>) {
+        let Some(model) = self.surfaces.get(i) else {
+            return (Err(Status::NotRequested), Err(Status::NotRequested));
+        };
+        let (Ok(w), true) = (w, c.loaded) else {
+            let s = c.cop.err().unwrap_or(Status::NoContact);
+            return (Err(s), Err(s));
+        };
+        let model = match model {
+            Ok(m) => m,
+            Err(Status::NoFootprint) => {
+                // The usage needs only the surface normal and μ.
+                let mu = self.zmp_area_friction_of(i);
+                let usage = match mu {
+                    Some(mu) => friction_usage(&w.force, &self.planes[i].normal, mu)
+                        .ok_or(Status::NonFinite),
+                    None => Err(Status::NoFriction),
+                };
+                return (usage, Err(Status::NoFootprint));
+            }
+            Err(s) => return (Err(*s), Err(*s)),
+        };
+        let usage = friction_usage(&w.force, &self.planes[i].normal, model.surface.friction)
+            .ok_or(Status::NonFinite);
+        let cwc = match (&model.cone, sole) {
+            (None, _) => Err(Status::NotApplicable),
+            (_, None) => Err(Status::NoFootprint),
+            (Some(cone), Some(sole)) => {
+                let inv = sole.rotation.inverse();
+                let origin = Point3::from(sole.translation.vector);
+                let f = inv * w.force;
+                let m = inv * w.moment_at(&origin);
+                let margin = cone.slack(&f, &m) / f.z;
+                if f.z > 0.0 && margin.is_finite() {
+                    Ok(margin)
+                } else {
+                    Err(Status::NoContact)
+                }
+            }
+        };
+        (usage, cwc)
+    }
+
+    fn zmp_area_friction_of(&self, i: usize) -> Option<f64> {
+        self.friction.get(i).copied().flatten()
     }
 
     /// One sample: from the contact wrenches (`wrenches[i]` for contact `i`, world frame, any
@@ -295,6 +452,9 @@ impl Pipeline {
         let mut all: Option<Wrench> = None;
         for (i, (w, out)) in wrenches.iter().zip(contacts.iter_mut()).enumerate() {
             *out = self.contact(i, w);
+            let (usage, cwc) = self.usage(i, w, out, soles.get(i).copied().flatten());
+            out.friction_usage = usage;
+            out.cwc_margin = cwc;
             if matches!(w, Err(Status::MissingData)) {
                 missing = true;
             }
@@ -450,13 +610,80 @@ impl Pipeline {
             agreement,
             margin,
             zmp_area_margin: Err(Status::NotRequested),
+            dcm: Err(Status::NotRequested),
+            dcm_margin: Err(Status::NotRequested),
+            dcm_area_margin: Err(Status::NotRequested),
+        }
+    }
+
+    /// The capture point of sample `s` (on its plane) and its margin to the support polygon
+    /// ([`SampleResult::dcm`], [`SampleResult::dcm_margin`]), from the CoM of
+    /// `gravito_inertial` (its reference point) and the CoM velocity. Allocation-free.
+    pub fn capture_point(
+        &self,
+        s: &SampleResult,
+        soles: &[Option<Pose>],
+        gravito_inertial: &Result<Wrench, Status>,
+        com_velocity: &Result<Vec3, Status>,
+    ) -> (Result<Point3, Status>, Result<f64, Status>) {
+        let dcm = match (gravito_inertial, com_velocity) {
+            (Ok(gi), Ok(v)) => capture_point(&gi.point, v, &s.plane, &self.gravity)
+                .map(|c| c.point)
+                .map_err(Status::from),
+            (Err(e), _) | (_, Err(e)) => Err(*e),
+        };
+        let margin = match (&dcm, s.loaded) {
+            (Err(e), _) => Err(*e),
+            (Ok(_), 0) => Err(Status::Flight),
+            (Ok(p), loaded) => self.margin(loaded, soles, &s.plane, p),
+        };
+        (dcm, margin)
+    }
+
+    /// The exact pendular ZMP support area of the sample's loaded contacts on its plane for the
+    /// CoM of `gravito_inertial` ([`PendularAreaSolver`], allocation-free with `solver` and
+    /// `stance` of capacity ≥ the contacts). Falls back to the LP reference
+    /// ([`zmp_support_area`], allocates) if the simplex reports a numerical failure.
+    fn exact_area(
+        &self,
+        solver: &mut PendularAreaSolver,
+        stance: &mut Vec<ContactSurface>,
+        s: &SampleResult,
+        soles: &[Option<Pose>],
+        gravito_inertial: &Result<Wrench, Status>,
+    ) -> Result<ZmpArea, Status> {
+        let com = (*gravito_inertial)?.point;
+        stance.clear();
+        for i in (0..self.planes.len()).filter(|i| s.loaded & (1 << i) != 0) {
+            let model = self
+                .surfaces
+                .get(i)
+                .ok_or(Status::NoFriction)?
+                .as_ref()
+                .map_err(|e| *e)?;
+            let sole = soles.get(i).copied().flatten().ok_or(Status::NoFootprint)?;
+            let mut c = model.surface;
+            c.world_from_contact = sole;
+            stance.push(c);
+        }
+        if stance.is_empty() {
+            return Err(Status::Flight);
+        }
+        match solver.area(stance, &s.plane, &com, FrictionPyramid::Inner) {
+            Ok(a) => Ok(a),
+            Err(ZmpAreaError::Solver { .. }) => {
+                zmp_support_area(stance, &s.plane, &com, &ZmpAreaSettings::default())
+                    .map_err(|_| Status::AreaFailed)
+            }
+            Err(_) => Err(Status::AreaFailed),
         }
     }
 
     /// The margin of the sample's model ZMP to the pendular ZMP support area of its loaded
     /// contacts (footprints placed by `soles`, Coulomb friction `friction[i]`) on the sample's
-    /// plane, for the CoM of `gravito_inertial` (`support::zmp_support_margin`, Caron et al.
-    /// 2017). Solves linear programs: it allocates. See [`Pipeline::zmp_area`] for the area.
+    /// plane, for the CoM of `gravito_inertial` (Caron et al. 2017; exact, by
+    /// [`PendularAreaSolver`]). Allocates its workspace: [`Pipeline::run`] keeps one instead.
+    /// See [`Pipeline::zmp_area`] for the area.
     pub fn zmp_area_margin(
         &self,
         s: &SampleResult,
@@ -510,14 +737,19 @@ impl Pipeline {
         if surfaces.is_empty() {
             return Err(Status::Flight);
         }
-        crate::support::zmp_support_margin(
-            &surfaces,
-            &s.plane,
-            &com,
-            &zmp,
-            &crate::support::ZmpAreaSettings::default(),
-        )
-        .map_err(|_| Status::AreaFailed)
+        PendularAreaSolver::new()
+            .margin(&surfaces, &s.plane, &com, &zmp, FrictionPyramid::Inner)
+            .or_else(|e| match e {
+                ZmpAreaError::Solver { .. } => crate::support::zmp_support_margin(
+                    &surfaces,
+                    &s.plane,
+                    &com,
+                    &zmp,
+                    &ZmpAreaSettings::default(),
+                ),
+                e => Err(e),
+            })
+            .map_err(|_| Status::AreaFailed)
     }
 
     /// The friction coefficients the pipeline computes the ZMP support area with, if it does
@@ -631,6 +863,8 @@ impl Pipeline {
             .copied()
             .unwrap_or(Plane::horizontal(0.0));
         let mut next = 0; // cursor into `intervals`
+        let mut solver = self.zmp_area.as_ref().map(|_| PendularAreaSolver::new());
+        let mut stance = Vec::with_capacity(k);
         for s in 0..n {
             recording.load_sample(s, &mut ws);
             while next < intervals.len() && intervals[next].last < s {
@@ -647,9 +881,30 @@ impl Pipeline {
                 &mut contacts,
                 &mut reference,
             );
-            if let Some(friction) = &self.zmp_area {
-                result.zmp_area_margin =
-                    self.zmp_area_margin(&result, &ws.soles, friction, &ws.gravito_inertial);
+            let (dcm, dcm_margin) =
+                self.capture_point(&result, &ws.soles, &ws.gravito_inertial, &ws.com_velocity);
+            result.dcm = dcm;
+            result.dcm_margin = dcm_margin;
+            if let Some(solver) = solver.as_mut() {
+                let area = self.exact_area(
+                    solver,
+                    &mut stance,
+                    &result,
+                    &ws.soles,
+                    &ws.gravito_inertial,
+                );
+                let margin = |p: &Result<Point3, Status>| -> Result<f64, Status> {
+                    let p = (*p)?;
+                    let a = area.as_ref().map_err(|e| *e)?;
+                    let m = a.margin_of(&p).signed_distance;
+                    if m.is_finite() {
+                        Ok(m)
+                    } else {
+                        Err(Status::NonFinite)
+                    }
+                };
+                result.zmp_area_margin = margin(&result.zmp);
+                result.dcm_area_margin = margin(&result.dcm);
             }
             sink(&result, &contacts, &ws)?;
         }

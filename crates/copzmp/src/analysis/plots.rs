@@ -58,6 +58,8 @@ pub struct PlotData {
     pub zmp: Vec<P3>,
     /// Honda's virtual ZMP.
     pub honda: Vec<P3>,
+    /// The capture point (DCM) on the sample's plane.
+    pub dcm: Vec<P3>,
     /// Each contact's own CoP.
     pub contact_cops: Vec<Vec<P3>>,
     /// CoP–ZMP distance, m.
@@ -107,6 +109,7 @@ impl PlotData {
             cop: Vec::with_capacity(cap),
             zmp: Vec::with_capacity(cap),
             honda: Vec::with_capacity(cap),
+            dcm: Vec::with_capacity(cap),
             contact_cops: vec![Vec::with_capacity(cap); contact_names.len()],
             distance: Vec::with_capacity(cap),
             force_residual: Vec::with_capacity(cap),
@@ -180,6 +183,7 @@ impl PlotData {
         self.zmp.push(s.zmp.as_ref().ok().and_then(p));
         self.honda
             .push(s.honda.as_ref().ok().and_then(|h| p(&h.point)));
+        self.dcm.push(s.dcm.as_ref().ok().and_then(p));
         for (series, c) in self.contact_cops.iter_mut().zip(contacts) {
             series.push(c.cop.as_ref().ok().and_then(p));
         }
@@ -264,6 +268,7 @@ fn padded((a, b): (f64, f64), min_span: f64) -> (f64, f64) {
 const COP: RGBColor = RGBColor(31, 119, 180);
 const ZMP: RGBColor = RGBColor(214, 39, 40);
 const HONDA: RGBColor = RGBColor(44, 160, 44);
+const DCM: RGBColor = RGBColor(255, 127, 14);
 const CONTACT: RGBColor = RGBColor(150, 150, 150);
 const POLYGON: RGBColor = RGBColor(120, 120, 120);
 const DOUBLE: RGBColor = RGBColor(255, 200, 120);
@@ -277,6 +282,7 @@ fn top_view<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> 
         .iter()
         .chain(&d.zmp)
         .chain(&d.honda)
+        .chain(&d.dcm)
         .chain(d.contact_cops.iter().flatten())
         .flatten()
         .chain(d.polygons.iter().flatten())
@@ -391,6 +397,7 @@ fn top_view<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> 
     )?;
     line(&d.zmp, ZMP, 2, "ZMP (model)")?;
     line(&d.honda, HONDA, 2, "Honda virtual ZMP")?;
+    line(&d.dcm, DCM, 1, "capture point (DCM)")?;
     chart
         .configure_series_labels()
         .label_font((FAMILY, 14))

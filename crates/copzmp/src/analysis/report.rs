@@ -138,7 +138,45 @@ pub fn html(summary: &Summary, dir: &Path) -> String {
                 None => "— (not computed: --no-zmp-area, or no contact has a friction)".into(),
             },
         ),
+        (
+            "minimum capture-point (DCM) margin".into(),
+            match &summary.min_dcm_margin {
+                Some(m) => format!("{:.4} m at t = {:.3} s", m.min, m.time),
+                None => "—".into(),
+            },
+        ),
+        (
+            "minimum capture-point margin to the ZMP support area".into(),
+            match &summary.min_dcm_area_margin {
+                Some(m) => format!("{:.4} m at t = {:.3} s", m.min, m.time),
+                None => "—".into(),
+            },
+        ),
     ];
+    for c in &summary.contacts {
+        if let Some(u) = c.max_friction_usage {
+            rows.push((
+                format!("{} max friction usage", c.name),
+                format!("{:.3} at t = {:.3} s", u.max, u.time),
+            ));
+        }
+        if let Some(m) = c.min_cwc_margin {
+            rows.push((
+                format!("{} minimum CWC margin", c.name),
+                format!("{:.4} at t = {:.3} s", m.min, m.time),
+            ));
+        }
+        if c.slipping_samples > 0 {
+            rows.push((
+                format!("⚠ {} SLIPPING", c.name),
+                format!(
+                    "friction usage > 1 in {} samples, first at t = {:.3} s",
+                    c.slipping_samples,
+                    c.first_slip_time.unwrap_or(f64::NAN)
+                ),
+            ));
+        }
+    }
     for (q, reasons) in &summary.undefined {
         let reasons: Vec<_> = reasons
             .iter()

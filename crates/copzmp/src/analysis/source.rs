@@ -250,6 +250,8 @@ pub enum BodySource {
         table: usize,
         /// Columns of the CoM position, world, m.
         com: [usize; 3],
+        /// Columns of the CoM velocity, world, m/s (optional: central differences without).
+        velocity: Option<[usize; 3]>,
         /// Columns of the CoM acceleration, world, m/s².
         acceleration: [usize; 3],
         /// Columns of the rate of angular momentum about the CoM, world axes, N·m.
@@ -290,6 +292,10 @@ pub struct Workspace {
     pub wrenches: Vec<Result<Wrench, Status>>,
     /// The gravito-inertial wrench.
     pub gravito_inertial: Result<Wrench, Status>,
+    /// The CoM velocity, m/s, world (for the capture point): from the model's kinematics, the
+    /// segments' centroidal dynamics, or a CoM file's `com.vx com.vy com.vz` columns (central
+    /// differences of `com.x com.y com.z` when it has none).
+    pub com_velocity: Result<Vec3, Status>,
     /// `world_from_sole` of each contact, when a model gives it.
     pub soles: Vec<Option<Pose>>,
     sensors: Vec<Option<(Pose, FootMotion)>>,
@@ -546,6 +552,9 @@ impl Recording {
                 let com = loader.columns(table, "com", ["x", "y", "z"])?;
                 let acceleration = loader.columns(table, "com", ["ax", "ay", "az"])?;
                 let t = &loader.tables[table].1;
+                let has_velocity = t.index_of("com.vx").is_some()
+                    || t.index_of("com.vy").is_some()
+                    || t.index_of("com.vz").is_some();
                 let angular_momentum_rate = if t.index_of("hdot.x").is_some()
                     || t.index_of("hdot.y").is_some()
                     || t.index_of("hdot.z").is_some()
@@ -554,9 +563,15 @@ impl Recording {
                 } else {
                     None
                 };
+                let velocity = if has_velocity {
+                    Some(loader.columns(table, "com", ["vx", "vy", "vz"])?)
+                } else {
+                    None
+                };
                 BodySource::CenterOfMass {
                     table,
                     com,
+                    velocity,
                     acceleration,
                     angular_momentum_rate,
                     mass: *mass,
@@ -675,6 +690,7 @@ impl Recording {
             state,
             wrenches: vec![Err(Status::MissingData); k],
             gravito_inertial: Err(Status::NoBody),
+            com_velocity: Err(Status::NoBody),
             soles: vec![None; k],
             sensors: vec![None; k],
         }
@@ -691,6 +707,9 @@ impl Recording {
             } => self.kinematics(model, motion, *gravity, sample, ws),
             _ => self.gravito_inertial(sample),
         };
+        if !matches!(self.body, BodySource::Model { .. }) {
+            ws.com_velocity = self.com_velocity(sample);
+        }
         for c in 0..self.contacts.len() {
             ws.wrenches[c] = self.contact_wrench(c, sample, ws);
         }
@@ -706,14 +725,23 @@ impl Recording {
     ) -> Result<Wrench, Status> {
         ws.soles.iter_mut().for_each(|s| *s = None);
         ws.sensors.iter_mut().for_each(|s| *s = None);
+        ws.com_velocity = Err(Status::NoBody);
         let (Some(data), Some(state)) = (ws.data.as_mut(), ws.state.as_mut()) else {
             return Err(Status::NoBody);
         };
         if !motion.fill_state(sample, state) {
+            ws.com_velocity = Err(Status::MissingData);
             return Err(Status::MissingData);
         }
         let Ok(kin) = forward_kinematics(model, data, state) else {
+            ws.com_velocity = Err(Status::NonFinite);
             return Err(Status::NonFinite);
+        };
+        let v = centroidal::centroidal_dynamics(&kin).com_velocity;
+        ws.com_velocity = if crate::spatial::is_finite3(&v) {
+            Ok(v)
+        } else {
+            Err(Status::NonFinite)
         };
         for (c, f) in self.sole_frames.iter().enumerate() {
             ws.soles[c] = f.map(|f| kin.frame_pose(f));
@@ -863,6 +891,7 @@ impl Recording {
                 angular_momentum_rate,
                 mass,
                 gravity,
+                ..
             } => {
                 let g = self.cells(*table, com, sample)?;
                 let a = self.cells(*table, acceleration, sample)?;
@@ -877,6 +906,56 @@ impl Recording {
                     Vec3::new(h[0], h[1], h[2]),
                     *gravity,
                 ))
+            }
+        }
+    }
+
+    /// The CoM velocity at `sample`, m/s, world, for the bodies without a model (filled by
+    /// [`Recording::load_sample`] for a model): the segments' centroidal dynamics; a CoM file's
+    /// `com.vx com.vy com.vz` columns, else the central difference of its positions (one-sided
+    /// at the ends, Fornberg 1988 second order).
+    pub fn com_velocity(&self, sample: usize) -> Result<Vec3, Status> {
+        match &self.body {
+            BodySource::None | BodySource::Model { .. } => Err(Status::NoBody),
+            BodySource::Segments { model, motion, .. } => {
+                if sample >= motion.len() {
+                    return Err(Status::MissingData);
+                }
+                let c = model
+                    .centroidal(motion.sample(sample))
+                    .map_err(|_| Status::NonFinite)?;
+                Ok(c.com_velocity)
+            }
+            BodySource::CenterOfMass {
+                table,
+                com,
+                velocity,
+                ..
+            } => {
+                if let Some(v) = velocity {
+                    let v = self.cells(*table, v, sample)?;
+                    return Ok(Vec3::new(v[0], v[1], v[2]));
+                }
+                let n = self.time.len();
+                if n < 2 {
+                    return Err(Status::MissingData);
+                }
+                let (a, b) = if sample == 0 {
+                    (0, 1)
+                } else if sample + 1 >= n {
+                    (n - 2, n - 1)
+                } else {
+                    (sample - 1, sample + 1)
+                };
+                let pa = self.cells(*table, com, a)?;
+                let pb = self.cells(*table, com, b)?;
+                let dt = self.time[b] - self.time[a];
+                let v = Vec3::new(pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]) / dt;
+                if crate::spatial::is_finite3(&v) {
+                    Ok(v)
+                } else {
+                    Err(Status::NonFinite)
+                }
             }
         }
     }

@@ -64,6 +64,14 @@ pub struct ContactSummary {
     pub loaded_samples: usize,
     /// Largest normal force, N.
     pub max_normal_force: Option<f64>,
+    /// Largest friction usage `|f_t| / (μ f_n)` and when (`rms` over the loaded samples).
+    pub max_friction_usage: Option<Peak>,
+    /// Smallest CWC margin and when.
+    pub min_cwc_margin: Option<Low>,
+    /// Samples where the contact slips (friction usage > 1).
+    pub slipping_samples: usize,
+    /// First time it slips, s.
+    pub first_slip_time: Option<f64>,
 }
 
 /// The summary written to `summary.json` and printed by the CLI.
@@ -101,6 +109,10 @@ pub struct Summary {
     pub min_margin: Option<Low>,
     /// Minimum signed distance of the ZMP to the pendular ZMP support area edge, m.
     pub min_zmp_area_margin: Option<Low>,
+    /// Minimum signed distance of the capture point (DCM) to the support polygon edge, m.
+    pub min_dcm_margin: Option<Low>,
+    /// Minimum signed distance of the capture point to the pendular ZMP support area edge, m.
+    pub min_dcm_area_margin: Option<Low>,
     /// Per quantity (`cop`, `honda`, `zmp`, `agreement`, `margin`, `<contact>.cop`), the number
     /// of samples where it is undefined, by reason (status code).
     pub undefined: BTreeMap<String, BTreeMap<String, usize>>,
@@ -136,14 +148,41 @@ impl PeakAcc {
     }
 }
 
-const QUANTITIES: [&str; 6] = [
+const QUANTITIES: [&str; 9] = [
     "cop",
     "honda",
     "zmp",
     "agreement",
     "margin",
     "zmp_area_margin",
+    "dcm",
+    "dcm_margin",
+    "dcm_area_margin",
 ];
+
+/// The smallest value of a quantity so far and when.
+#[derive(Default, Clone, Copy)]
+struct LowAcc {
+    min: Option<(f64, f64)>,
+    n: usize,
+}
+
+impl LowAcc {
+    #[inline]
+    fn add(&mut self, v: f64, t: f64) {
+        self.n += 1;
+        if self.min.is_none_or(|(m, _)| v < m) {
+            self.min = Some((v, t));
+        }
+    }
+    fn finish(&self) -> Option<Low> {
+        self.min.map(|(min, time)| Low {
+            min,
+            time,
+            samples: self.n,
+        })
+    }
+}
 
 /// Accumulates [`SampleResult`]s into a [`Summary`] (no allocation per sample).
 #[derive(Clone)]
@@ -162,6 +201,11 @@ pub struct SummaryBuilder {
     margin_samples: usize,
     area_margin: Option<(f64, f64)>,
     area_samples: usize,
+    dcm_margin: LowAcc,
+    dcm_area_margin: LowAcc,
+    usage: Vec<PeakAcc>,
+    cwc: Vec<LowAcc>,
+    slipping: Vec<(usize, Option<f64>)>,
     undefined: [[usize; Status::ALL.len()]; QUANTITIES.len()],
     contact_undefined: Vec<[usize; Status::ALL.len()]>,
     contact_loaded: Vec<usize>,
@@ -200,6 +244,11 @@ impl SummaryBuilder {
             margin_samples: 0,
             area_margin: None,
             area_samples: 0,
+            dcm_margin: LowAcc::default(),
+            dcm_area_margin: LowAcc::default(),
+            usage: vec![PeakAcc::default(); k],
+            cwc: vec![LowAcc::default(); k],
+            slipping: vec![(0, None); k],
             undefined: [[0; Status::ALL.len()]; QUANTITIES.len()],
             contact_undefined: vec![[0; Status::ALL.len()]; k],
             contact_loaded: vec![0; k],
@@ -248,6 +297,15 @@ impl SummaryBuilder {
         count(3, s.agreement.map(|_| ()));
         count(4, s.margin.map(|_| ()));
         count(5, s.zmp_area_margin.map(|_| ()));
+        count(6, s.dcm.map(|_| ()));
+        count(7, s.dcm_margin.map(|_| ()));
+        count(8, s.dcm_area_margin.map(|_| ()));
+        if let Ok(m) = s.dcm_margin {
+            self.dcm_margin.add(m, t);
+        }
+        if let Ok(m) = s.dcm_area_margin {
+            self.dcm_area_margin.add(m, t);
+        }
         if let Ok(c) = s.cop {
             self.cop_angle.add(c.violation_angle, t);
         }
@@ -277,6 +335,17 @@ impl SummaryBuilder {
             }
             if let Err(st) = c.cop {
                 self.contact_undefined[i][status_index(st)] += 1;
+            }
+            if let Ok(u) = c.friction_usage {
+                self.usage[i].add(u, t);
+                if u > 1.0 {
+                    let (n, first) = &mut self.slipping[i];
+                    *n += 1;
+                    first.get_or_insert(t);
+                }
+            }
+            if let Ok(m) = c.cwc_margin {
+                self.cwc[i].add(m, t);
             }
             if let Ok(f) = c.normal_force {
                 let m = &mut self.contact_max_force[i];
@@ -351,6 +420,8 @@ impl SummaryBuilder {
                 time,
                 samples: self.area_samples,
             }),
+            min_dcm_margin: self.dcm_margin.finish(),
+            min_dcm_area_margin: self.dcm_area_margin.finish(),
             undefined,
             contacts: self
                 .contact_names
@@ -360,6 +431,10 @@ impl SummaryBuilder {
                     name: name.clone(),
                     loaded_samples: self.contact_loaded[i],
                     max_normal_force: self.contact_max_force[i],
+                    max_friction_usage: self.usage[i].finish(),
+                    min_cwc_margin: self.cwc[i].finish(),
+                    slipping_samples: self.slipping[i].0,
+                    first_slip_time: self.slipping[i].1,
                 })
                 .collect(),
         }
@@ -458,6 +533,53 @@ impl Summary {
                 out,
                 "  minimum ZMP support-area margin: {:.4} m at t = {:.3} s",
                 m.min, m.time
+            );
+        }
+        match (&self.min_dcm_margin, &self.min_dcm_area_margin) {
+            (Some(m), a) => {
+                let area = a.map_or(String::new(), |a| {
+                    format!(
+                        "; to the ZMP support area {:.4} m at t = {:.3} s",
+                        a.min, a.time
+                    )
+                });
+                let _ = writeln!(
+                    out,
+                    "  minimum capture-point (DCM) margin: {:.4} m at t = {:.3} s{area}",
+                    m.min, m.time
+                );
+            }
+            (None, Some(a)) => {
+                let _ = writeln!(
+                    out,
+                    "  minimum capture-point (DCM) margin to the ZMP support area: {:.4} m at t = {:.3} s",
+                    a.min, a.time
+                );
+            }
+            (None, None) => {}
+        }
+        let usage: Vec<String> = self
+            .contacts
+            .iter()
+            .filter_map(|c| {
+                c.max_friction_usage.map(|u| {
+                    let cwc = c.min_cwc_margin.map_or(String::new(), |m| {
+                        format!(", CWC margin min {:.4} at t = {:.3} s", m.min, m.time)
+                    });
+                    format!("{} max {:.3} at t = {:.3} s{cwc}", c.name, u.max, u.time)
+                })
+            })
+            .collect();
+        if !usage.is_empty() {
+            let _ = writeln!(out, "  friction usage |f_t|/(μ f_n): {}", usage.join("; "));
+        }
+        for c in self.contacts.iter().filter(|c| c.slipping_samples > 0) {
+            let _ = writeln!(
+                out,
+                "  SLIPPING: {} uses more than its friction (usage > 1) in {} samples, first at t = {:.3} s",
+                c.name,
+                c.slipping_samples,
+                c.first_slip_time.unwrap_or(f64::NAN)
             );
         }
         let mut lines = Vec::new();

@@ -1,5 +1,6 @@
 //! Balance points: CoP (contact side), ZMP (gravity + inertia side), their coincidence, and the
-//! pseudo-CoP-ZMP of uneven terrain (Sardain & Bessonnet, 2004, Sections II–IV).
+//! pseudo-CoP-ZMP of uneven terrain (Sardain & Bessonnet, 2004, Sections II–IV), and the
+//! capture point (DCM) of the linear inverted pendulum on the same planes.
 //!
 //! Degenerate physics (no contact, no normal force) is a typed [`Undefined`] outcome, never NaN.
 
@@ -7,11 +8,13 @@
 // every guard also rejects non-finite numbers.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod capture;
 mod coincidence;
 mod cop;
 mod terrain;
 mod zmp;
 
+pub use capture::{capture_point, CapturePoint};
 pub use coincidence::{coincidence, Coincidence};
 pub use cop::{
     center_of_pressure, center_of_pressure_from_load_cells, center_of_pressure_from_pressure_field,
@@ -66,6 +69,12 @@ pub enum Undefined {
         /// The weight.
         alpha: f64,
     },
+    /// The CoM is not strictly above the plane (the capture point needs a pendulum height).
+    #[error("the CoM is {height} m above the plane: it must be strictly above it")]
+    ComNotAbovePlane {
+        /// Signed height, m.
+        height: f64,
+    },
 }
 
 impl Undefined {
@@ -85,6 +94,7 @@ impl Undefined {
             Undefined::NonFinite { .. } => "non_finite",
             Undefined::OpposedPlanes { .. } => "opposed_planes",
             Undefined::WeightOutOfRange { .. } => "weight_out_of_range",
+            Undefined::ComNotAbovePlane { .. } => "com_not_above_plane",
         }
     }
 }

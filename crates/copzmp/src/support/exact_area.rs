@@ -51,6 +51,9 @@ const ROWS: usize = 4;
 /// the LPs of two soles take 0–6).
 const MAX_PIVOTS: usize = 200;
 
+/// Pivots between two re-factorisations of the basis (product-form updates in between).
+const REFACTOR_EVERY: usize = 8;
+
 /// Degenerate pivots in a row after which Bland's rule replaces Dantzig's (no cycling).
 const BLAND_AFTER: usize = 8;
 
@@ -63,6 +66,20 @@ enum Var {
     Col(usize),
     Art(usize),
 }
+
+/// A basis with its factorisation and basic solution (columns of the current call).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct BasisState {
+    vars: [Var; ROWS],
+    binv: [[f64; ROWS]; ROWS],
+    xb: [f64; ROWS],
+}
+
+const NO_BASIS: BasisState = BasisState {
+    vars: [Var::Art(0); ROWS],
+    binv: [[0.0; ROWS]; ROWS],
+    xb: [0.0; ROWS],
+};
 
 /// The reusable workspace of the exact pendular area: the LP columns of the current stance and
 /// the simplex state (the last optimal basis, kept to warm-start the next call).
@@ -92,6 +109,13 @@ pub struct PendularAreaSolver {
     xb: [f64; ROWS],
     warm: bool,
     cost: Vec<f64>,
+    reduced: Vec<f64>,
+    /// The previous area's vertices: a direction inside each one's normal cone and its optimal
+    /// basis, to seed the next call (consecutive samples have nearly the same area).
+    seeds: [(Vec2, [Var; ROWS]); MAX_POLYGON_VERTICES],
+    seed_len: usize,
+    /// The optimal basis of each vertex of the polygon being built.
+    vertex_bases: Vec<BasisState>,
     lp_count: usize,
     pivots: usize,
 }
@@ -178,6 +202,10 @@ impl PendularAreaSolver {
             xb: [0.0; ROWS],
             warm: false,
             cost: vec![0.0; MAX_GENERATORS],
+            reduced: vec![0.0; MAX_GENERATORS],
+            seeds: [(Vec2::zeros(), [Var::Art(0); ROWS]); MAX_POLYGON_VERTICES],
+            seed_len: 0,
+            vertex_bases: vec![NO_BASIS; MAX_POLYGON_VERTICES],
             lp_count: 0,
             pivots: 0,
         }
@@ -250,6 +278,7 @@ impl PendularAreaSolver {
         }
         if count != self.n {
             self.warm = false;
+            self.seed_len = 0;
         }
         self.n = count;
         let mut j = 0;
@@ -273,56 +302,64 @@ impl PendularAreaSolver {
         self.feasible_basis()?;
         let z0 = frame.to_plane(com);
 
-        // Exhaustive Bretl–Lall projection, fixed capacity.
+        // Exhaustive Bretl–Lall projection, fixed capacity. Each vertex keeps the optimal basis
+        // that produced it: the LP along an edge's normal starts from its first vertex's basis
+        // (optimal already when the edge is a true edge: no pivot).
         let mut verts = [Point2::origin(); MAX_POLYGON_VERTICES];
         let mut done = [false; MAX_POLYGON_VERTICES];
         let mut len = 0;
-        for k in 0..3 {
-            let angle = k as f64 * 2.0 * core::f64::consts::PI / 3.0;
-            let p = self.support(&Vec2::new(angle.cos(), angle.sin()), &z0)?;
+        // Seed directions: inside the normal cones of the previous area's vertices (support
+        // points of directions in angular order are in boundary order), else three at 120°.
+        let seeded = self.seed_len >= 3;
+        let count = if seeded { self.seed_len } else { 3 };
+        for k in 0..count {
+            let (d, start) = if seeded {
+                let (d, b) = self.seeds[k];
+                (d, Some(b))
+            } else {
+                let angle = k as f64 * 2.0 * core::f64::consts::PI / 3.0;
+                (Vec2::new(angle.cos(), angle.sin()), None)
+            };
+            let p = match self.support_from(&d, &z0, start) {
+                Ok(p) => p,
+                Err(e) => {
+                    self.seed_len = 0;
+                    return Err(e);
+                }
+            };
             if len == 0 || (verts[len - 1] - p).norm() > MERGE {
                 verts[len] = p;
+                self.vertex_bases[len] = self.state();
                 len += 1;
             }
         }
-        if len > 1 && (verts[0] - verts[len - 1]).norm() <= MERGE {
+        while len > 1 && (verts[0] - verts[len - 1]).norm() <= MERGE {
             len -= 1;
         }
         if len == 1 {
             done[0] = true;
         }
-        while let Some(i) = done[..len].iter().position(|d| !d) {
-            let jn = (i + 1) % len;
-            let (a, b) = (verts[i], verts[jn]);
-            let ab = b - a;
-            let l = ab.norm();
-            if l <= MERGE {
-                done[i] = true;
-                continue;
-            }
-            if self.lp_count >= MAX_LPS {
-                return Err(ZmpAreaError::Solver {
-                    status: "exact area: LP budget exhausted".into(),
-                });
-            }
-            let d = Vec2::new(ab.y, -ab.x) / l; // outward normal, counter-clockwise polygon
-            let v = self.support(&d, &z0)?;
-            let gain = d.dot(&(v - a));
-            let distinct = (v - a).norm() > MERGE && (v - b).norm() > MERGE;
-            if gain > EXACT_GAIN && distinct {
-                if len == MAX_POLYGON_VERTICES {
-                    return Err(ZmpAreaError::Solver {
-                        status: "exact area: more vertices than the polygon capacity".into(),
-                    });
+        let result = self.refine(&mut verts, &mut done, &mut len, &z0);
+        if let Err(e) = result {
+            self.seed_len = 0;
+            return Err(e);
+        }
+        // Seeds for the next call: the bisector of the outward normals of each vertex's edges.
+        self.seed_len = 0;
+        if len >= 3 {
+            let normal = |a: Point2, b: Point2| {
+                let ab = b - a;
+                Vec2::new(ab.y, -ab.x) / ab.norm()
+            };
+            for k in 0..len {
+                let prev = verts[(k + len - 1) % len];
+                let next = verts[(k + 1) % len];
+                let d = normal(prev, verts[k]) + normal(verts[k], next);
+                let l = d.norm();
+                if l > 1e-9 && l.is_finite() {
+                    self.seeds[self.seed_len] = (d / l, self.vertex_bases[k].vars);
+                    self.seed_len += 1;
                 }
-                verts.copy_within(i + 1..len, i + 2);
-                done.copy_within(i + 1..len, i + 2);
-                verts[i + 1] = v;
-                done[i] = false;
-                done[i + 1] = false;
-                len += 1;
-            } else {
-                done[i] = true;
             }
         }
         let polygon = SupportPolygon::from_plane_points(&frame, &verts[..len])?;
@@ -362,6 +399,61 @@ impl PendularAreaSolver {
             margin: area.margin_of(point),
             area,
         })
+    }
+
+    /// Bretl–Lall's edge loop to exhaustion on the counter-clockwise support points `verts`
+    /// (with their optimal bases): probes every unfinished edge along its outward normal and
+    /// inserts the optimum while it gains more than [`EXACT_GAIN`].
+    fn refine(
+        &mut self,
+        verts: &mut [Point2; MAX_POLYGON_VERTICES],
+        done: &mut [bool; MAX_POLYGON_VERTICES],
+        len: &mut usize,
+        z0: &Point2,
+    ) -> Result<(), ZmpAreaError> {
+        while let Some(i) = done[..*len].iter().position(|d| !d) {
+            let jn = (i + 1) % *len;
+            let (a, b) = (verts[i], verts[jn]);
+            let ab = b - a;
+            let l = ab.norm();
+            if l <= MERGE {
+                done[i] = true;
+                continue;
+            }
+            if self.lp_count >= MAX_LPS {
+                return Err(ZmpAreaError::Solver {
+                    status: "exact area: LP budget exhausted".into(),
+                });
+            }
+            let d = Vec2::new(ab.y, -ab.x) / l; // outward normal, counter-clockwise polygon
+                                                // Start from the edge's first vertex's basis (optimal at the edge normal when the
+                                                // edge is a true edge): a copy, the columns have not changed.
+            let start = self.vertex_bases[i];
+            if start.vars != self.basis {
+                self.set_state(&start);
+            }
+            let v = self.support(&d, z0)?;
+            let gain = d.dot(&(v - a));
+            let distinct = (v - a).norm() > MERGE && (v - b).norm() > MERGE;
+            if gain > EXACT_GAIN && distinct {
+                if *len == MAX_POLYGON_VERTICES {
+                    return Err(ZmpAreaError::Solver {
+                        status: "exact area: more vertices than the polygon capacity".into(),
+                    });
+                }
+                verts.copy_within(i + 1..*len, i + 2);
+                self.vertex_bases.copy_within(i + 1..*len, i + 2);
+                done.copy_within(i + 1..*len, i + 2);
+                verts[i + 1] = v;
+                self.vertex_bases[i + 1] = self.state();
+                done[i] = false;
+                done[i + 1] = false;
+                *len += 1;
+            } else {
+                done[i] = true;
+            }
+        }
+        Ok(())
     }
 
     #[inline]
@@ -461,6 +553,7 @@ impl PendularAreaSolver {
             .fold(if phase1 { 1.0 } else { 0.0 }, |m: f64, c| m.max(c.abs()));
         let eps_d = 1e-12 * cmax.max(1e-300);
         let mut degenerate = 0;
+        let mut since_refactor = 0;
         for _ in 0..MAX_PIVOTS {
             // y = c_B B⁻¹.
             let mut y = [0.0; ROWS];
@@ -485,15 +578,27 @@ impl PendularAreaSolver {
             let bland = degenerate >= BLAND_AFTER;
             let mut entering = None;
             let mut best = eps_d;
-            for j in 0..self.n {
-                let a = &self.cols[j];
-                let r = self.cost[j] - (y[0] * a[0] + y[1] * a[1] + y[2] * a[2] + y[3] * a[3]);
-                if r > best && !self.basis.contains(&Var::Col(j)) {
+            // Reduced costs in one branch-free pass (vectorisable), then the choice.
+            let n = self.n;
+            for ((r, a), c) in self.reduced[..n]
+                .iter_mut()
+                .zip(&self.cols[..n])
+                .zip(&self.cost[..n])
+            {
+                *r = c - (y[0] * a[0] + y[1] * a[1] + y[2] * a[2] + y[3] * a[3]);
+            }
+            for v in &self.basis {
+                if let Var::Col(j) = v {
+                    self.reduced[*j] = f64::NEG_INFINITY;
+                }
+            }
+            for (j, r) in self.reduced[..n].iter().enumerate() {
+                if *r > best {
                     entering = Some(j);
                     if bland {
                         break;
                     }
-                    best = r;
+                    best = *r;
                 }
             }
             let Some(q) = entering else {
@@ -547,14 +652,35 @@ impl PendularAreaSolver {
             let Some((r, t)) = leave else {
                 return Err(LpStop::Unbounded);
             };
-            let old = self.basis[r];
             self.basis[r] = Var::Col(q);
             self.pivots += 1;
-            if !self.refactor() {
-                // Numerically singular: undo and stop (reported as a solver failure).
-                self.basis[r] = old;
-                self.refactor();
-                return Err(LpStop::Stalled);
+            since_refactor += 1;
+            if since_refactor >= REFACTOR_EVERY {
+                since_refactor = 0;
+                if !self.refactor() {
+                    // Numerically singular: stop (reported as a solver failure).
+                    return Err(LpStop::Stalled);
+                }
+            } else {
+                // Product-form update of B⁻¹ and x_B (Dantzig 1963, ch. 8): row r divided by the
+                // pivot u_r, the others minus u_i times it.
+                let piv = u[r];
+                let mut row = self.binv[r];
+                for v in &mut row {
+                    *v /= piv;
+                }
+                let step = self.xb[r].max(0.0) / piv;
+                for i in 0..ROWS {
+                    if i == r {
+                        self.binv[i] = row;
+                        self.xb[i] = step;
+                    } else if u[i] != 0.0 {
+                        for k in 0..ROWS {
+                            self.binv[i][k] -= u[i] * row[k];
+                        }
+                        self.xb[i] -= u[i] * step;
+                    }
+                }
             }
             for x in &mut self.xb {
                 if *x < 0.0 {
@@ -577,7 +703,50 @@ impl PendularAreaSolver {
         }
     }
 
-    /// The point of the area farthest along `d` (plane coordinates), warm-started.
+    fn state(&self) -> BasisState {
+        BasisState {
+            vars: self.basis,
+            binv: self.binv,
+            xb: self.xb,
+        }
+    }
+
+    fn set_state(&mut self, s: &BasisState) {
+        self.basis = s.vars;
+        self.binv = s.binv;
+        self.xb = s.xb;
+    }
+
+    /// [`Self::support`] warm-started from the basis `start` (of a previous call: re-factorised
+    /// with the current columns) when it is primal feasible, else from the current basis.
+    fn support_from(
+        &mut self,
+        d: &Vec2,
+        z0: &Point2,
+        start: Option<[Var; ROWS]>,
+    ) -> Result<Point2, ZmpAreaError> {
+        if let Some(b) = start.filter(|b| *b != self.basis) {
+            let saved = (self.basis, self.binv, self.xb);
+            self.basis = b;
+            let feasible = self.refactor()
+                && self.xb.iter().all(|x| *x >= -1e-12)
+                && self
+                    .basis
+                    .iter()
+                    .zip(&self.xb)
+                    .all(|(v, x)| matches!(v, Var::Col(_)) || x.abs() <= 1e-12);
+            if feasible {
+                for x in &mut self.xb {
+                    *x = x.max(0.0);
+                }
+            } else {
+                (self.basis, self.binv, self.xb) = saved;
+            }
+        }
+        self.support(d, z0)
+    }
+
+    /// The point of the area farthest along `d` (plane coordinates), from the current basis.
     fn support(&mut self, d: &Vec2, z0: &Point2) -> Result<Point2, ZmpAreaError> {
         for j in 0..self.n {
             self.cost[j] = self.map[j].dot(d);

@@ -12,6 +12,7 @@ mod contact_surface;
 mod exact_area;
 mod polygon;
 mod svg;
+mod usage;
 mod zmp_area;
 
 pub use contact_surface::{
@@ -23,6 +24,9 @@ pub use polygon::{
     MAX_POLYGON_VERTICES,
 };
 pub use svg::{svg_drawing, SvgLayer, SvgMarker};
+pub use usage::{
+    contact_usage, friction_usage, ContactUsage, ContactWrenchCone, UsageError, MAX_CWC_GENERATORS,
+};
 pub use zmp_area::{
     com_above_stance, default_plane, full_zmp_support_area, zmp_support_area, zmp_support_margin,
     SupportMargin, ZmpArea, ZmpAreaError, ZmpAreaSettings, DEFAULT_AREA_TOLERANCE, DEFAULT_MAX_LPS,

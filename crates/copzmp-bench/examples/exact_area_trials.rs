@@ -1,0 +1,68 @@
+//! The analysis's exact ZMP support-area margin (`PendularAreaSolver`, in `Pipeline::run`)
+//! against the Clarabel LP path (`support::zmp_support_margin`, default settings: the
+//! reference) on **every** sample of the bundled trials, and the CPU time of both.
+//!
+//! ```text
+//! cargo run --release -p copzmp-bench --example exact_area_trials
+//! ```
+use copzmp::analysis::batch::pipeline_for;
+use copzmp::analysis::Recording;
+use copzmp::io::trial::Trial;
+use copzmp::support::{zmp_support_margin, ContactSurface, Point2, ZmpAreaSettings};
+use std::path::Path;
+use std::time::Instant;
+
+fn main() {
+    let examples = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples");
+    for name in ["flat", "stair", "slope"] {
+        let trial = Trial::read(&examples.join(format!("{name}.toml"))).expect("bundled trial");
+        let rec = Recording::load(&trial).expect("loads");
+        let p = pipeline_for(&rec, true);
+        let (mut worst, mut worst_over_tol, mut compared, mut lp_time) = (0.0f64, 0.0f64, 0, 0.0);
+        let mut max_tol = 0.0f64;
+        let t = Instant::now();
+        p.run::<()>(&rec, |s, _, ws| {
+            let Ok(exact) = s.zmp_area_margin else {
+                return Ok(());
+            };
+            let mut stance = vec![];
+            for (i, c) in trial.contacts.iter().enumerate() {
+                if s.loaded & (1 << i) != 0 {
+                    let v: Vec<Point2> = c
+                        .footprint
+                        .iter()
+                        .map(|v| Point2::new(v[0], v[1]))
+                        .collect();
+                    stance.push(
+                        ContactSurface::polygon(ws.soles[i].unwrap(), &v, c.friction.unwrap())
+                            .unwrap(),
+                    );
+                }
+            }
+            let com = ws.gravito_inertial.unwrap().point;
+            let l = Instant::now();
+            let lp = zmp_support_margin(
+                &stance,
+                &s.plane,
+                &com,
+                &s.zmp.unwrap(),
+                &ZmpAreaSettings::default(),
+            )
+            .unwrap();
+            lp_time += l.elapsed().as_secs_f64();
+            let d = (exact - lp.margin.signed_distance).abs();
+            worst = worst.max(d);
+            worst_over_tol = worst_over_tol.max(d - lp.area.tolerance);
+            max_tol = max_tol.max(lp.area.tolerance);
+            compared += 1;
+            Ok(())
+        })
+        .unwrap();
+        let total = t.elapsed().as_secs_f64();
+        println!(
+            "{name}: {compared} of {} samples; largest |exact − LP| {worst:.3e} m; largest excess over the LP's achieved tolerance {worst_over_tol:.3e} m (largest achieved tolerance {max_tol:.3e} m); LP {lp_time:.3} s, rest of the run {:.3} s",
+            rec.samples(),
+            total - lp_time
+        );
+    }
+}
