@@ -296,7 +296,10 @@ fn no_bare_nan(csv: &Csv) {
             assert!(!cell.eq_ignore_ascii_case("nan"), "NaN in {name}");
             if cell.is_empty() {
                 let prefix = name.rsplit_once('.').map_or("", |(p, _)| p);
-                let status = if name == "distance" || name.starts_with("residual.") {
+                let own = format!("{name}.status"); // <c>.friction_usage, <c>.cwc_margin
+                let status = if csv.index.contains_key(&own) {
+                    own
+                } else if name == "distance" || name.starts_with("residual.") {
                     "agreement.status".to_owned()
                 } else if !name.contains('.') {
                     format!("{name}.status") // margin, zmp_area_margin

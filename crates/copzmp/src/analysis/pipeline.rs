@@ -40,8 +40,8 @@ pub struct ContactResult {
     /// the CoP's status when unloaded.
     pub friction_usage: Result<f64, Status>,
     /// Signed margin of the measured wrench to the contact's wrench cone (face representation in
-    /// the sole frame, inner pyramid; `support::ContactWrenchCone::slack` over the normal force):
-    /// > 0 inside. [`Status::NotApplicable`] when the cone has no faces (a point or segment
+    /// the sole frame, inner pyramid; `support::ContactWrenchCone::slack` over the normal force),
+    /// positive inside. [`Status::NotApplicable`] when the cone has no faces (a point or segment
     /// footprint, zero friction, more than `MAX_CWC_GENERATORS` generators).
     pub cwc_margin: Result<f64, Status>,
 }

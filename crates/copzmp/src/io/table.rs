@@ -350,6 +350,7 @@ impl Table {
     /// let e = t.require_increasing("time").unwrap_err().to_string();
     /// assert!(e.contains("t.csv:4"), "{e}");
     /// ```
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // `!(b > a)` also rejects NaN
     pub fn require_increasing(&self, name: &str) -> Result<&[f64], TableError> {
         self.require_complete(&[name])?;
         let column = self.column(name)?;

@@ -21,6 +21,9 @@
 //! gives the 16 faces of the closed form of Caron, Pham & Nakamura (ICRA 2015, "Stability of
 //! surface contacts for humanoid robots"), which the tests check.
 
+// Dense 5 × 5 and 6-column eliminations read best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use super::contact_surface::{ContactSurface, FrictionPyramid};
 use crate::spatial::{Vec3, Wrench};
 
@@ -331,7 +334,7 @@ pub struct ContactUsage {
     /// torsional friction.
     pub torsional_usage: Option<f64>,
     /// CWC margin `min_k (−a_k·w) / f_n` (m-like, see the module doc), when a cone is given:
-    /// > 0 inside the contact wrench cone, < 0 outside.
+    /// positive inside the contact wrench cone, negative outside.
     pub cwc_margin: Option<f64>,
 }
 
