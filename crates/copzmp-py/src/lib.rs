@@ -17,7 +17,7 @@ use copzmp::algorithms::zmp_series::{zmp_series, ZmpOptions};
 use copzmp::analysis::summary::SummaryBuilder;
 use copzmp::analysis::{Pipeline, Recording};
 use copzmp::balance::{
-    capture_point, center_of_pressure, gravito_inertial_wrench, pseudo_cop_zmp, pseudo_cop_zmp_weighted,
+    center_of_pressure, gravito_inertial_wrench, pseudo_cop_zmp, pseudo_cop_zmp_weighted,
     stairs_cop_zmp, virtual_zmp_honda, zero_moment_point, PlaneContact, PseudoCopZmp, TerrainCase,
     Undefined,
 };
@@ -28,8 +28,8 @@ use copzmp::io::trial::Trial;
 use copzmp::model::{BaseJoint, Model, UrdfOptions};
 use copzmp::spatial::{central_axis, noncentral_axis, Plane, Point3, Pose, Rotation, Vec3, Wrench};
 use copzmp::support::{
-    contact_usage, default_plane, full_zmp_support_area, zmp_support_area, ContactSurface,
-    ContactWrenchCone, FrictionPyramid, PlaneFrame, Point2, SupportPolygon, ZmpAreaSettings,
+    default_plane, full_zmp_support_area, zmp_support_area, ContactSurface, PlaneFrame, Point2,
+    SupportPolygon, ZmpAreaSettings,
 };
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::exceptions::PyValueError;
@@ -40,7 +40,7 @@ use pyo3::types::{PyDict, PyList, PyTuple};
 /// value; the others are the library's `Undefined::code()`, `analysis::Status::code()`,
 /// `CombineError::code()` and `ZmpAreaError::code()`, and `no_axis` for a wrench without the
 /// requested axis. The last, `unknown`, stands for a code added to the library after this table.
-pub const STATUS_CODES: [&str; 29] = [
+pub const STATUS_CODES: [&str; 25] = [
     "ok",
     "no_contact",
     "non_finite",
@@ -65,10 +65,6 @@ pub const STATUS_CODES: [&str; 29] = [
     "lp_budget",
     "contact",
     "bad_tolerance",
-    "degenerate_cwc",
-    "no_friction",
-    "not_requested",
-    "area_failed",
     "unknown",
 ];
 
@@ -1082,121 +1078,6 @@ fn zmp_support_margin_batch<'py>(
     out.into_dict(py, n)
 }
 
-/// The capture point (DCM) per row (`balance::capture_point`): `ξ = c + ċ/ω`, `ω = √(|g|/h)`,
-/// `h` the CoM height above the plane along its normal. Returns `{point (N, 3)` (on the plane),
-/// `dcm (N, 3)`, `omega (N,)`, `status}`.
-#[pyfunction]
-fn capture_point_batch<'py>(
-    py: Python<'py>,
-    com: PyReadonlyArrayDyn<'py, f64>,
-    com_velocity: PyReadonlyArrayDyn<'py, f64>,
-    planes_: PyReadonlyArrayDyn<'py, f64>,
-    gravity: [f64; 3],
-) -> PyResult<Bound<'py, PyDict>> {
-    let c = rows::<3>("com", &com)?;
-    let v = rows::<3>("com_velocity", &com_velocity)?;
-    let pl = rows::<6>("plane", &planes_)?;
-    let n = sample_count(&[
-        ("com", c.n, c.single),
-        ("com_velocity", v.n, v.single),
-        ("plane", pl.n, pl.single),
-    ])?;
-    let planes = planes("plane", &pl)?;
-    let g = Vec3::from(gravity);
-    let out = py.detach(|| {
-        let mut o = Out::default();
-        let (cp, dc, om) = (
-            o.float("point", 3, n),
-            o.float("dcm", 3, n),
-            o.float("omega", 1, n),
-        );
-        let st = o.codes("status", n);
-        for i in 0..n {
-            let r = planes.get(i).and_then(|plane| {
-                capture_point(&Point3::from(c.get(i)), &Vec3::from(v.get(i)), &plane, &g)
-            });
-            match r {
-                Ok(x) => {
-                    o.push(cp, &p3(&x.point));
-                    o.push(dc, &p3(&x.dcm));
-                    o.push(om, &[x.omega]);
-                    o.code(st, 0);
-                }
-                Err(e) => {
-                    for k in [cp, dc, om] {
-                        o.nan(k);
-                    }
-                    o.code(st, status_index(e.code()));
-                }
-            }
-        }
-        o
-    });
-    out.into_dict(py, n)
-}
-
-/// Friction usage per row of one contact (`support::contact_usage`): `|f_t| / (μ f_n)` in its
-/// contact frame, the torsional usage when it has torsional friction, and the margin of the
-/// wrench to its contact wrench cone (inner pyramid). Returns `{friction_usage,
-/// torsional_usage, cwc_margin, normal_force, status, cwc_status}`: `cwc_status` is the
-/// margin's own status (`degenerate_cwc` when the cone has no 6-D faces); `torsional_usage` is
-/// NaN for a contact without torsional friction.
-#[pyfunction]
-fn contact_usage_batch<'py>(
-    py: Python<'py>,
-    contact: Bound<'_, ContactSurfacePy>,
-    wrenches: PyReadonlyArrayDyn<'py, f64>,
-    points: PyReadonlyArrayDyn<'py, f64>,
-    min_normal_force: f64,
-) -> PyResult<Bound<'py, PyDict>> {
-    let surface = contact.get().surface;
-    let w = rows::<6>("wrenches", &wrenches)?;
-    let p = rows::<3>("points", &points)?;
-    let n = sample_count(&[("wrenches", w.n, w.single), ("points", p.n, p.single)])?;
-    let cone = ContactWrenchCone::of_contact(&surface, FrictionPyramid::Inner);
-    let out = py.detach(|| {
-        let mut o = Out::default();
-        let (fu, tu, cm, nf) = (
-            o.float("friction_usage", 1, n),
-            o.float("torsional_usage", 1, n),
-            o.float("cwc_margin", 1, n),
-            o.float("normal_force", 1, n),
-        );
-        let st = o.codes("status", n);
-        let cst = o.codes("cwc_status", n);
-        for i in 0..n {
-            match contact_usage(
-                &surface,
-                cone.as_ref().ok(),
-                &wrench(w.get(i), p.get(i)),
-                min_normal_force,
-            ) {
-                Ok(u) => {
-                    o.push(fu, &[u.friction_usage]);
-                    o.push(tu, &[u.torsional_usage.unwrap_or(f64::NAN)]);
-                    o.push(cm, &[u.cwc_margin.unwrap_or(f64::NAN)]);
-                    o.push(nf, &[u.normal_force]);
-                    o.code(st, 0);
-                    let code = match &cone {
-                        Err(e) => status_index(e.code()),
-                        Ok(_) => 0,
-                    };
-                    o.code(cst, code);
-                }
-                Err(e) => {
-                    for k in [fu, tu, cm, nf] {
-                        o.nan(k);
-                    }
-                    o.code(st, status_index(e.code()));
-                    o.code(cst, status_index(e.code()));
-                }
-            }
-        }
-        o
-    });
-    out.into_dict(py, n)
-}
-
 // ---------------------------------------------------------------------------------------------
 // Model
 
@@ -1622,8 +1503,6 @@ fn _copzmp(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(support_polygon_of_contacts, m)?)?;
     m.add_function(wrap_pyfunction!(zmp_support_area_py, m)?)?;
     m.add_function(wrap_pyfunction!(zmp_support_margin_batch, m)?)?;
-    m.add_function(wrap_pyfunction!(capture_point_batch, m)?)?;
-    m.add_function(wrap_pyfunction!(contact_usage_batch, m)?)?;
     m.add_function(wrap_pyfunction!(read_c3d_plates, m)?)?;
     m.add_function(wrap_pyfunction!(analyze_trial, m)?)?;
     m.add_class::<SupportPolygonPy>()?;

@@ -49,8 +49,6 @@ __all__ = [
     "support_polygon_of_contacts",
     "zmp_support_area",
     "zmp_support_margin",
-    "capture_point",
-    "contact_usage",
     "Model",
     "read_c3d_plates",
     "analyze",
@@ -295,40 +293,6 @@ def zmp_support_margin(
     return _copzmp.zmp_support_margin_batch(
         list(contacts), _f64("coms", coms, 3), _f64("points", points, 3), _plane_list(plane),
         float(tolerance),
-    )
-
-
-def capture_point(
-    com: ArrayLike,
-    com_velocity: ArrayLike,
-    plane: ArrayLike = None,
-    gravity: Sequence[float] = STANDARD_GRAVITY,
-) -> Dict[str, _np.ndarray]:
-    """Per row: the capture point (DCM) ``ξ = c + ċ/ω``, ``ω = √(|g|/h)``, ``h`` the CoM height
-    above the plane along its normal; ``point`` is ``ξ`` projected on the plane, ``dcm`` the 3-D
-    ``ξ`` (see docs/theory.md for the choice off horizontal ground)."""
-    return _copzmp.capture_point_batch(
-        _f64("com", com, 3),
-        _f64("com_velocity", com_velocity, 3),
-        _plane("plane", plane),
-        [float(g) for g in gravity],
-    )
-
-
-def contact_usage(
-    contact: "ContactSurface",
-    wrenches: ArrayLike,
-    points: ArrayLike = None,
-    min_normal_force: float = DEFAULT_MIN_NORMAL_FORCE,
-) -> Dict[str, _np.ndarray]:
-    """Per row, for one contact: the friction usage ``|f_t| / (μ f_n)`` (> 1 slips), the
-    torsional usage (NaN without torsional friction), the signed margin of the wrench to the
-    contact's wrench cone (inner pyramid) and the normal force."""
-    return _copzmp.contact_usage_batch(
-        contact,
-        _f64("wrenches", wrenches, 6),
-        _points("points", points),
-        float(min_normal_force),
     )
 
 
