@@ -181,7 +181,13 @@ pub fn pipeline_for(recording: &Recording, zmp_area: bool) -> Result<Pipeline, A
         file: trial.path.display().to_string(),
         key: "contact".to_owned(),
         what: e.to_string(),
-    })?;
+    })?
+    .with_gravity(trial.gravity);
+    let pipeline = if trial.contacts.iter().any(|c| c.friction.is_some()) {
+        pipeline.with_friction(trial.contacts.iter().map(|c| c.friction).collect())
+    } else {
+        pipeline
+    };
     Ok(
         if zmp_area && trial.contacts.iter().any(|c| c.friction.is_some()) {
             pipeline.with_zmp_area(trial.contacts.iter().map(|c| c.friction).collect())

@@ -2,7 +2,8 @@
 //! lie on one plane, otherwise the paper's pseudo-CoP-ZMP (eqs. 25–35) with Honda's virtual ZMP
 //! (eqs. 23–24) beside it and the angle by which each violates the CoP-ZMP condition; the model
 //! ZMP on the same (virtual) plane (eq. 20); their distance and the Newton–Euler residuals
-//! (eqs. 18, 22).
+//! (eqs. 18, 22); the support margins (polygon, exact pendular ZMP support area), the capture
+//! point and its margins, and the friction usage and CWC margin of each loaded contact.
 //!
 //! [`Pipeline`] is immutable (built once per trial); [`Pipeline::sample`] writes the per-contact
 //! results into a caller's buffer and returns a fixed-size [`SampleResult`]: no allocation per
@@ -12,12 +13,16 @@ use super::phase::{double_support_intervals, DoubleSupport, Phase};
 use super::sources::{Recording, Workspace};
 use super::Status;
 use crate::balance::{
-    center_of_pressure, coincidence, pseudo_cop_zmp, virtual_plane, virtual_zmp_honda,
-    zero_moment_point, PlaneContact, TerrainCase, VirtualZmpHonda,
+    capture_point, center_of_pressure, coincidence, pseudo_cop_zmp, virtual_plane,
+    virtual_zmp_honda, zero_moment_point, PlaneContact, TerrainCase, VirtualZmpHonda,
 };
 pub use crate::balance::{violation_angle, MOMENT_NOISE_LENGTH};
 use crate::spatial::{Plane, Point3, Pose, Vec3, Wrench};
-use crate::support::{PlaneFrame, SupportPolygon};
+use crate::support::{
+    friction_usage, zmp_support_area, ContactSurface, ContactWrenchCone, FrictionPyramid,
+    PendularAreaSolver, PlaneFrame, Point2, SupportPolygon, ZmpArea, ZmpAreaError, ZmpAreaSettings,
+    MAX_CONTACT_VERTICES,
+};
 
 /// The per-contact part of a sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -29,6 +34,16 @@ pub struct ContactResult {
     pub cop: Result<Point3, Status>,
     /// Whether the contact is loaded (its CoP is defined).
     pub loaded: bool,
+    /// `|f_t| / (μ f_n)` on the contact's surface plane, circular Coulomb cone
+    /// (`support::friction_usage`): > 1 slips. [`Status::NotRequested`] when the pipeline has no
+    /// friction ([`Pipeline::with_friction`]), [`Status::NoFriction`] for a contact without one,
+    /// the CoP's status when unloaded.
+    pub friction_usage: Result<f64, Status>,
+    /// Signed margin of the measured wrench to the contact's wrench cone (face representation in
+    /// the sole frame, inner pyramid; `support::ContactWrenchCone::slack` over the normal force),
+    /// positive inside. [`Status::NotApplicable`] when the cone has no faces (a point or segment
+    /// footprint, zero friction, more than `support::MAX_CWC_GENERATORS` generators).
+    pub cwc_margin: Result<f64, Status>,
 }
 
 impl ContactResult {
@@ -37,6 +52,8 @@ impl ContactResult {
         normal_force: Err(Status::MissingData),
         cop: Err(Status::MissingData),
         loaded: false,
+        friction_usage: Err(Status::NotRequested),
+        cwc_margin: Err(Status::NotRequested),
     };
 }
 
@@ -118,8 +135,17 @@ pub struct SampleResult {
     /// Signed distance of the CoP to the edge of the support polygon, m (> 0 inside).
     pub margin: Result<f64, Status>,
     /// Signed distance of the model ZMP to the edge of the pendular ZMP support area (Caron et
-    /// al. 2017, with friction), m (> 0 inside); see [`Pipeline::zmp_area_margin`].
+    /// al. 2017, with friction), m (> 0 inside); see [`Pipeline::zmp_area_step`].
     pub zmp_area_margin: Result<f64, Status>,
+    /// The instantaneous capture point (DCM `ξ = c + ċ/ω`, `ω = √(g/h)`, `h` the CoM height
+    /// above [`SampleResult::plane`]) projected on that plane, m, world
+    /// ([`crate::balance::capture_point`]).
+    pub dcm: Result<Point3, Status>,
+    /// Signed distance of the capture point to the edge of the support polygon, m (> 0 inside).
+    pub dcm_margin: Result<f64, Status>,
+    /// Signed distance of the capture point to the edge of the pendular ZMP support area, m
+    /// ([`Pipeline::zmp_area_step`]).
+    pub dcm_area_margin: Result<f64, Status>,
 }
 
 impl SampleResult {
@@ -138,6 +164,9 @@ impl SampleResult {
             agreement: Err(Status::MissingData),
             margin: Err(Status::MissingData),
             zmp_area_margin: Err(Status::MissingData),
+            dcm: Err(Status::MissingData),
+            dcm_margin: Err(Status::MissingData),
+            dcm_area_margin: Err(Status::MissingData),
         }
     }
 }
@@ -145,14 +174,46 @@ impl SampleResult {
 /// The immutable per-trial part of the pipeline: the contacts' planes and the threshold.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pipeline {
-    /// Compute the ZMP support-area margin in [`Pipeline::run`] (LPs per sample).
+    /// Compute the ZMP support-area margin in [`Pipeline::run`] ([`Pipeline::zmp_area_step`]).
     zmp_area: Option<Vec<Option<f64>>>,
+    /// Per contact, with [`Pipeline::with_friction`]: its frictional surface in its own frame
+    /// and the faces of its wrench cone, or why there is none. Empty without friction.
+    surfaces: Vec<Result<ContactModel, Status>>,
+    /// Coulomb coefficient of each contact ([`Pipeline::with_friction`]).
+    friction: Vec<Option<f64>>,
+    /// Gravity, m/s², world (for the capture point).
+    gravity: Vec3,
     planes: Vec<Plane>,
     /// Footprint polygon of each contact, sole frame (z = 0), m; empty when not given.
     footprints: Vec<Vec<[f64; 2]>>,
     /// For each contact, the lowest index of a contact on the same plane.
     plane_group: Vec<usize>,
     min_normal_force: f64,
+}
+
+/// A contact with friction: its surface (footprint, friction; pose set per sample) and its
+/// wrench cone's faces (or why they are missing).
+#[derive(Debug, Clone, PartialEq)]
+struct ContactModel {
+    surface: ContactSurface,
+    cone: Option<ContactWrenchCone>,
+}
+
+/// The mutable state of [`Pipeline::zmp_area_step`]: the warm-started exact solver (seeded by the
+/// previous sample's area) and the stance buffer, allocated once by [`Pipeline::area_workspace`].
+#[derive(Debug, Clone)]
+pub struct AreaWorkspace {
+    solver: PendularAreaSolver,
+    stance: Vec<ContactSurface>,
+}
+
+/// The ZMP support-area margins of one sample ([`Pipeline::zmp_area_step`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AreaMargins {
+    /// Margin of the model ZMP ([`SampleResult::zmp_area_margin`]).
+    pub zmp: Result<f64, Status>,
+    /// Margin of the capture point ([`SampleResult::dcm_area_margin`]).
+    pub dcm: Result<f64, Status>,
 }
 
 /// One plane's share of a sample: the total wrench of its loaded contacts.
@@ -203,6 +264,8 @@ pub struct SampleInput<'a> {
     pub wrenches: &'a [Result<Wrench, Status>],
     /// The gravito-inertial wrench of the whole body (eqs. 8–9), world frame.
     pub gravito_inertial: &'a Result<Wrench, Status>,
+    /// The CoM velocity, m/s, world (for the capture point; its status when unknown).
+    pub com_velocity: &'a Result<Vec3, Status>,
     /// `world_from_sole` of each contact when known (for the support polygon of the
     /// footprints).
     pub soles: &'a [Option<Pose>],
@@ -294,6 +357,9 @@ impl Pipeline {
         }
         Ok(Self {
             zmp_area: None,
+            surfaces: Vec::new(),
+            friction: Vec::new(),
+            gravity: crate::balance::STANDARD_GRAVITY,
             planes,
             footprints,
             plane_group,
@@ -303,7 +369,8 @@ impl Pipeline {
 
     /// The same pipeline computing, in [`Pipeline::run`], the margin of the ZMP to the pendular
     /// ZMP support area with the friction coefficient of each contact (`None`: no friction given,
-    /// the margin is [`Status::NoFriction`] while that contact is loaded). Solves LPs per sample.
+    /// the margin is [`Status::NoFriction`] while that contact is loaded), by the exact,
+    /// allocation-free [`Pipeline::zmp_area_step`]. Implies [`Pipeline::with_friction`].
     ///
     /// ```
     /// use copzmp::analysis::Pipeline;
@@ -312,7 +379,63 @@ impl Pipeline {
     /// assert_eq!(p.contacts(), 1);
     /// ```
     pub fn with_zmp_area(mut self, friction: Vec<Option<f64>>) -> Self {
+        self = self.with_friction(friction.clone());
         self.zmp_area = Some(friction);
+        self
+    }
+
+    /// The same pipeline with the Coulomb coefficient of each contact (`None`: none given), for
+    /// the friction usage and the CWC margin of each loaded contact ([`Pipeline::usage_step`];
+    /// the ZMP support area is [`Pipeline::with_zmp_area`]). Builds each contact's wrench cone
+    /// once (Caron, Pham & Nakamura, RSS 2015: the face form of its generators).
+    ///
+    /// ```
+    /// use copzmp::analysis::Pipeline;
+    /// use copzmp::spatial::Plane;
+    /// let square = vec![[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]];
+    /// let p = Pipeline::with_footprints(vec![Plane::horizontal(0.0)], vec![square], 5.0)
+    ///     .unwrap()
+    ///     .with_friction(vec![Some(0.8)]);
+    /// assert_eq!(p.contacts(), 1);
+    /// ```
+    pub fn with_friction(mut self, friction: Vec<Option<f64>>) -> Self {
+        self.surfaces = (0..self.planes.len())
+            .map(|i| {
+                let mu = friction
+                    .get(i)
+                    .copied()
+                    .flatten()
+                    .ok_or(Status::NoFriction)?;
+                let footprint = self.footprints.get(i).filter(|f| !f.is_empty());
+                let footprint = footprint.ok_or(Status::NoFootprint)?;
+                if footprint.len() > MAX_CONTACT_VERTICES {
+                    return Err(Status::AreaFailed);
+                }
+                let mut v = [Point2::origin(); MAX_CONTACT_VERTICES];
+                for (d, s) in v.iter_mut().zip(footprint) {
+                    *d = Point2::new(s[0], s[1]);
+                }
+                let surface = ContactSurface::polygon(Pose::identity(), &v[..footprint.len()], mu)
+                    .map_err(|_| Status::AreaFailed)?;
+                let cone = ContactWrenchCone::of_contact(&surface, FrictionPyramid::Inner).ok();
+                Ok(ContactModel { surface, cone })
+            })
+            .collect();
+        self.friction = friction;
+        self
+    }
+
+    /// The same pipeline with gravity `gravity` (m/s², world; default
+    /// [`crate::balance::STANDARD_GRAVITY`]), for the capture point's `ω = √(|g|/h)`.
+    ///
+    /// ```
+    /// use copzmp::analysis::Pipeline;
+    /// use copzmp::spatial::{Plane, Vec3};
+    /// let p = Pipeline::new(vec![Plane::horizontal(0.0)], 5.0).unwrap().with_gravity(Vec3::new(0.0, 0.0, -1.62));
+    /// assert_eq!(p.contacts(), 1);
+    /// ```
+    pub fn with_gravity(mut self, gravity: Vec3) -> Self {
+        self.gravity = gravity;
         self
     }
 
@@ -340,6 +463,7 @@ impl Pipeline {
                     normal_force: Err(*s),
                     cop: Err(*s),
                     loaded: false,
+                    ..ContactResult::EMPTY
                 }
             }
         };
@@ -350,6 +474,7 @@ impl Pipeline {
                 normal_force: Ok(normal_force),
                 cop: Ok(c.point),
                 loaded: true,
+                ..ContactResult::EMPTY
             },
             Err(e) => ContactResult {
                 normal_force: if normal_force.is_finite() {
@@ -359,6 +484,7 @@ impl Pipeline {
                 },
                 cop: Err(e.into()),
                 loaded: false,
+                ..ContactResult::EMPTY
             },
         }
     }
@@ -366,8 +492,12 @@ impl Pipeline {
     /// One sample, in named steps: [`Pipeline::contact_step`] (eq. 13 per contact, loaded
     /// contacts grouped by plane), [`Pipeline::net_point_step`] (the net CoP, or the
     /// pseudo-CoP-ZMP of eqs. 25–35 and Honda's virtual ZMP), [`Pipeline::zmp_step`] (eq. 20 on
-    /// the sample's plane), [`Pipeline::agreement_step`] (eqs. 18, 22) and the support-polygon
-    /// margin. Fills `contacts` (one per contact) and returns the sample's result.
+    /// the sample's plane), [`Pipeline::agreement_step`] (eqs. 18, 22), the support-polygon
+    /// margin, [`Pipeline::usage_step`] (friction usage and CWC margin of each contact) and
+    /// [`Pipeline::capture_point_step`] (the DCM and its margin). The ZMP support-area margins
+    /// are [`Pipeline::zmp_area_step`], which keeps a warm-started solver between samples
+    /// ([`Pipeline::run`] calls it when asked). Fills `contacts` (one per contact) and returns
+    /// the sample's result.
     /// `reference_plane` is the plane used when no contact is loaded; it is updated to the plane
     /// of each sample with contacts. Allocates nothing.
     ///
@@ -387,6 +517,7 @@ impl Pipeline {
     ///     time: 0.0,
     ///     wrenches: &[Ok(left), Ok(right)],
     ///     gravito_inertial: &Ok(gi),
+    ///     com_velocity: &Ok(Vec3::zeros()),
     ///     soles: &[None, None],
     ///     double_support: None,
     /// };
@@ -394,6 +525,8 @@ impl Pipeline {
     /// assert_eq!((s.phase, s.terrain), (Phase::Double, Terrain::OnePlane));
     /// assert!((s.cop.unwrap().point.y - 0.05).abs() < 1e-12);
     /// assert!(s.agreement.unwrap().distance < 1e-9);
+    /// // A CoM at rest: the capture point is below it, on the floor.
+    /// assert!((s.dcm.unwrap() - Point3::new(0.0, 0.05, 0.0)).norm() < 1e-12);
     /// ```
     pub fn sample(
         &self,
@@ -402,6 +535,7 @@ impl Pipeline {
         reference_plane: &mut Plane,
     ) -> SampleResult {
         let step = self.contact_step(input.wrenches, contacts);
+        self.usage_step(input, contacts);
         let net = self.net_point_step(&step, input, reference_plane);
         if net.terrain != Terrain::None && net.terrain != Terrain::ManyPlanes {
             *reference_plane = net.plane;
@@ -412,6 +546,7 @@ impl Pipeline {
             Ok(c) => self.margin(step.loaded, input.soles, &net.plane, &c.point),
             Err(s) => Err(*s),
         };
+        let (dcm, dcm_margin) = self.capture_point_step(input, step.loaded, &net.plane);
         SampleResult {
             index: input.index,
             time: input.time,
@@ -425,6 +560,226 @@ impl Pipeline {
             agreement,
             margin,
             zmp_area_margin: Err(Status::NotRequested),
+            dcm,
+            dcm_margin,
+            dcm_area_margin: Err(Status::NotRequested),
+        }
+    }
+
+    /// Step 1b of [`Pipeline::sample`], after [`Pipeline::contact_step`]: the friction usage
+    /// `|f_t| / (μ f_n)` (circular Coulomb cone on the contact's plane,
+    /// `support::friction_usage`) and the signed margin of the measured wrench to the contact's
+    /// wrench cone (faces in the sole frame, inner pyramid, `ContactWrenchCone::slack` over the
+    /// normal force; Caron, Pham & Nakamura, RSS 2015) of each contact, written into
+    /// `contacts[i].friction_usage` and `.cwc_margin`. [`Status::NotRequested`] without
+    /// [`Pipeline::with_friction`]. Allocation-free.
+    ///
+    /// ```
+    /// use copzmp::analysis::pipeline::{ContactResult, SampleInput};
+    /// use copzmp::analysis::{Pipeline, Status};
+    /// use copzmp::spatial::{Plane, Point3, Pose, Vec3, Wrench};
+    /// let square = vec![[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]];
+    /// let p = Pipeline::with_footprints(vec![Plane::horizontal(0.0)], vec![square], 5.0)
+    ///     .unwrap()
+    ///     .with_friction(vec![Some(0.5)]);
+    /// // 400 N down, 100 N sideways at the sole's centre: usage 100 / (0.5 · 400) = 0.5.
+    /// let w = Wrench::force_at(Vec3::new(100.0, 0.0, 400.0), Point3::origin());
+    /// let mut contacts = [ContactResult::EMPTY];
+    /// let input = SampleInput { index: 0, time: 0.0, wrenches: &[Ok(w)],
+    ///     gravito_inertial: &Err(Status::NoBody), com_velocity: &Err(Status::NoBody),
+    ///     soles: &[Some(Pose::identity())], double_support: None };
+    /// p.contact_step(input.wrenches, &mut contacts);
+    /// p.usage_step(&input, &mut contacts);
+    /// assert!((contacts[0].friction_usage.unwrap() - 0.5).abs() < 1e-12);
+    /// assert!(contacts[0].cwc_margin.unwrap() > 0.0);
+    /// ```
+    #[inline]
+    pub fn usage_step(&self, input: &SampleInput<'_>, contacts: &mut [ContactResult]) {
+        for (i, (w, out)) in input.wrenches.iter().zip(contacts.iter_mut()).enumerate() {
+            let sole = input.soles.get(i).copied().flatten();
+            let (usage, cwc) = self.usage(i, w, out, sole);
+            out.friction_usage = usage;
+            out.cwc_margin = cwc;
+        }
+    }
+
+    /// The friction usage and CWC margin of contact `i` (see [`ContactResult`]) under its wrench
+    /// `w`, with its sole pose `sole` when known. Allocation-free.
+    #[inline]
+    fn usage(
+        &self,
+        i: usize,
+        w: &Result<Wrench, Status>,
+        c: &ContactResult,
+        sole: Option<Pose>,
+    ) -> (Result<f64, Status>, Result<f64, Status>) {
+        let Some(model) = self.surfaces.get(i) else {
+            return (Err(Status::NotRequested), Err(Status::NotRequested));
+        };
+        let (Ok(w), true) = (w, c.loaded) else {
+            let s = c.cop.err().unwrap_or(Status::NoContact);
+            return (Err(s), Err(s));
+        };
+        let model = match model {
+            Ok(m) => m,
+            Err(Status::NoFootprint) => {
+                // The usage needs only the surface normal and μ.
+                let usage = match self.friction.get(i).copied().flatten() {
+                    Some(mu) => friction_usage(&w.force, &self.planes[i].normal, mu)
+                        .ok_or(Status::NonFinite),
+                    None => Err(Status::NoFriction),
+                };
+                return (usage, Err(Status::NoFootprint));
+            }
+            Err(s) => return (Err(*s), Err(*s)),
+        };
+        let usage = friction_usage(&w.force, &self.planes[i].normal, model.surface.friction)
+            .ok_or(Status::NonFinite);
+        let cwc = match (&model.cone, sole) {
+            (None, _) => Err(Status::NotApplicable),
+            (_, None) => Err(Status::NoFootprint),
+            (Some(cone), Some(sole)) => {
+                // The wrench in the sole frame, moment about the sole origin.
+                let inv = sole.rotation.inverse();
+                let origin = Point3::from(sole.translation.vector);
+                let f = inv * w.force;
+                let m = inv * w.moment_at(&origin);
+                let margin = cone.slack(&f, &m) / f.z;
+                if f.z > 0.0 && margin.is_finite() {
+                    Ok(margin)
+                } else {
+                    Err(Status::NoContact)
+                }
+            }
+        };
+        (usage, cwc)
+    }
+
+    /// Step 5 of [`Pipeline::sample`]: the instantaneous capture point (DCM `ξ = c + ċ/ω`,
+    /// `ω = √(|g|/h)`, Pratt et al. 2006, Englsberger et al. 2015;
+    /// [`crate::balance::capture_point`]) of the CoM of `input.gravito_inertial` (its reference
+    /// point) with `input.com_velocity`, on the sample's `plane` (the contacts' plane, or the
+    /// paper's virtual plane), and its signed margin to the support polygon of the contacts in
+    /// `loaded`. Allocation-free.
+    #[inline]
+    pub fn capture_point_step(
+        &self,
+        input: &SampleInput<'_>,
+        loaded: u64,
+        plane: &Plane,
+    ) -> (Result<Point3, Status>, Result<f64, Status>) {
+        let dcm = match (input.gravito_inertial, input.com_velocity) {
+            (Ok(gi), Ok(v)) => capture_point(&gi.point, v, plane, &self.gravity)
+                .map(|c| c.point)
+                .map_err(Status::from),
+            (Err(e), _) | (_, Err(e)) => Err(*e),
+        };
+        let margin = match (&dcm, loaded) {
+            (Err(e), _) => Err(*e),
+            (Ok(_), 0) => Err(Status::Flight),
+            (Ok(p), loaded) => self.margin(loaded, input.soles, plane, p),
+        };
+        (dcm, margin)
+    }
+
+    /// A workspace for [`Pipeline::zmp_area_step`] (allocates once, ~50 KiB).
+    pub fn area_workspace(&self) -> AreaWorkspace {
+        AreaWorkspace {
+            solver: PendularAreaSolver::new(),
+            stance: Vec::with_capacity(self.planes.len()),
+        }
+    }
+
+    /// Step 6, after [`Pipeline::sample`]: the exact pendular ZMP support area of the sample's
+    /// loaded contacts on its plane for the CoM of `input.gravito_inertial` (Caron, Pham &
+    /// Nakamura, IEEE T-RO 2017; [`PendularAreaSolver`], warm-started from the previous
+    /// sample's area in `area`), and the signed margins of the model ZMP and of the capture
+    /// point to it. Allocation-free; falls back to the LP reference ([`zmp_support_area`],
+    /// allocates) only if the simplex reports a numerical failure. [`Status::NotRequested`]
+    /// without [`Pipeline::with_zmp_area`].
+    ///
+    /// ```
+    /// use copzmp::analysis::pipeline::{ContactResult, SampleInput};
+    /// use copzmp::analysis::{Pipeline, Status};
+    /// use copzmp::balance::{gravito_inertial_wrench, STANDARD_GRAVITY};
+    /// use copzmp::spatial::{Plane, Point3, Pose, Vec3, Wrench};
+    /// let square = vec![[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]];
+    /// let p = Pipeline::with_footprints(vec![Plane::horizontal(0.0)], vec![square], 5.0)
+    ///     .unwrap()
+    ///     .with_zmp_area(vec![Some(1.0)]);
+    /// let gi = Ok(gravito_inertial_wrench(40.0, Point3::new(0.0, 0.0, 0.8), Vec3::zeros(), Vec3::zeros(), STANDARD_GRAVITY));
+    /// let w = [Ok(Wrench::force_at(Vec3::new(0.0, 0.0, 392.0), Point3::origin()))];
+    /// let input = SampleInput { index: 0, time: 0.0, wrenches: &w, gravito_inertial: &gi,
+    ///     com_velocity: &Ok(Vec3::zeros()), soles: &[Some(Pose::identity())], double_support: None };
+    /// let (mut contacts, mut reference) = ([ContactResult::EMPTY], Plane::horizontal(0.0));
+    /// let s = p.sample(&input, &mut contacts, &mut reference);
+    /// let m = p.zmp_area_step(&s, &input, &mut p.area_workspace());
+    /// // At rest on a flat floor with high friction the area is the sole: 5 cm to its edge.
+    /// assert!((m.zmp.unwrap() - 0.05).abs() < 1e-9 && (m.dcm.unwrap() - 0.05).abs() < 1e-9);
+    /// ```
+    pub fn zmp_area_step(
+        &self,
+        s: &SampleResult,
+        input: &SampleInput<'_>,
+        area: &mut AreaWorkspace,
+    ) -> AreaMargins {
+        if self.zmp_area.is_none() {
+            return AreaMargins {
+                zmp: Err(Status::NotRequested),
+                dcm: Err(Status::NotRequested),
+            };
+        }
+        let exact = self.exact_area(area, s, input.soles, input.gravito_inertial);
+        let margin = |p: &Result<Point3, Status>| -> Result<f64, Status> {
+            let p = (*p)?;
+            let a = exact.as_ref().map_err(|e| *e)?;
+            let m = a.margin_of(&p).signed_distance;
+            if m.is_finite() {
+                Ok(m)
+            } else {
+                Err(Status::NonFinite)
+            }
+        };
+        AreaMargins {
+            zmp: margin(&s.zmp),
+            dcm: margin(&s.dcm),
+        }
+    }
+
+    /// The exact pendular ZMP support area of the sample's loaded contacts on its plane for the
+    /// CoM of `gravito_inertial` (see [`Pipeline::zmp_area_step`]).
+    fn exact_area(
+        &self,
+        area: &mut AreaWorkspace,
+        s: &SampleResult,
+        soles: &[Option<Pose>],
+        gravito_inertial: &Result<Wrench, Status>,
+    ) -> Result<ZmpArea, Status> {
+        let com = (*gravito_inertial)?.point;
+        let AreaWorkspace { solver, stance } = area;
+        stance.clear();
+        for i in (0..self.planes.len()).filter(|i| s.loaded & (1 << i) != 0) {
+            let model = self
+                .surfaces
+                .get(i)
+                .ok_or(Status::NoFriction)?
+                .as_ref()
+                .map_err(|e| *e)?;
+            let sole = soles.get(i).copied().flatten().ok_or(Status::NoFootprint)?;
+            let mut c = model.surface;
+            c.world_from_contact = sole;
+            stance.push(c);
+        }
+        if stance.is_empty() {
+            return Err(Status::Flight);
+        }
+        match solver.area(stance, &s.plane, &com, FrictionPyramid::Inner) {
+            Ok(a) => Ok(a),
+            Err(ZmpAreaError::Solver { .. }) => {
+                zmp_support_area(stance, &s.plane, &com, &ZmpAreaSettings::default())
+                    .map_err(|_| Status::AreaFailed)
+            }
+            Err(_) => Err(Status::AreaFailed),
         }
     }
 
@@ -630,8 +985,9 @@ impl Pipeline {
 
     /// The margin of the sample's model ZMP to the pendular ZMP support area of its loaded
     /// contacts (footprints placed by `soles`, Coulomb friction `friction[i]`) on the sample's
-    /// plane, for the CoM of `gravito_inertial` (`support::zmp_support_margin`, Caron et al.
-    /// 2017). Solves linear programs: it allocates. See [`Pipeline::zmp_area`] for the area.
+    /// plane, for the CoM of `gravito_inertial` (Caron et al. 2017; exact, by
+    /// [`PendularAreaSolver`]). Allocates its workspace: [`Pipeline::run`] keeps one instead
+    /// ([`Pipeline::zmp_area_step`]). See [`Pipeline::zmp_area`] for the area.
     pub fn zmp_area_margin(
         &self,
         s: &SampleResult,
@@ -639,8 +995,23 @@ impl Pipeline {
         friction: &[Option<f64>],
         gravito_inertial: &Result<Wrench, Status>,
     ) -> Result<f64, Status> {
-        self.zmp_area(s, soles, friction, gravito_inertial)
+        let zmp = s.zmp?;
+        let com = (*gravito_inertial)?.point;
+        let surfaces = self.stance(s, soles, friction)?;
+        PendularAreaSolver::new()
+            .margin(&surfaces, &s.plane, &com, &zmp, FrictionPyramid::Inner)
+            .or_else(|e| match e {
+                ZmpAreaError::Solver { .. } => crate::support::zmp_support_margin(
+                    &surfaces,
+                    &s.plane,
+                    &com,
+                    &zmp,
+                    &ZmpAreaSettings::default(),
+                ),
+                e => Err(e),
+            })
             .map(|m| m.margin.signed_distance)
+            .map_err(|_| Status::AreaFailed)
     }
 
     /// The pendular ZMP support area of the sample's loaded contacts and the margin of its model
@@ -662,6 +1033,24 @@ impl Pipeline {
     ) -> Result<crate::support::SupportMargin, Status> {
         let zmp = s.zmp?;
         let com = (*gravito_inertial)?.point;
+        let surfaces = self.stance(s, soles, friction)?;
+        crate::support::zmp_support_margin(
+            &surfaces,
+            &s.plane,
+            &com,
+            &zmp,
+            &ZmpAreaSettings::default(),
+        )
+        .map_err(|_| Status::AreaFailed)
+    }
+
+    /// The loaded contacts of `s` as frictional surfaces placed by `soles` (allocates).
+    fn stance(
+        &self,
+        s: &SampleResult,
+        soles: &[Option<Pose>],
+        friction: &[Option<f64>],
+    ) -> Result<Vec<ContactSurface>, Status> {
         let mut surfaces = Vec::with_capacity(self.planes.len());
         for i in (0..self.planes.len()).filter(|i| s.loaded & (1 << i) != 0) {
             let mu = friction
@@ -673,26 +1062,18 @@ impl Pipeline {
             if self.footprints[i].is_empty() {
                 return Err(Status::NoFootprint);
             }
-            let vertices: Vec<crate::support::Point2> = self.footprints[i]
+            let vertices: Vec<Point2> = self.footprints[i]
                 .iter()
-                .map(|v| crate::support::Point2::new(v[0], v[1]))
+                .map(|v| Point2::new(v[0], v[1]))
                 .collect();
             surfaces.push(
-                crate::support::ContactSurface::polygon(sole, &vertices, mu)
-                    .map_err(|_| Status::AreaFailed)?,
+                ContactSurface::polygon(sole, &vertices, mu).map_err(|_| Status::AreaFailed)?,
             );
         }
         if surfaces.is_empty() {
             return Err(Status::Flight);
         }
-        crate::support::zmp_support_margin(
-            &surfaces,
-            &s.plane,
-            &com,
-            &zmp,
-            &crate::support::ZmpAreaSettings::default(),
-        )
-        .map_err(|_| Status::AreaFailed)
+        Ok(surfaces)
     }
 
     /// The friction coefficients the pipeline computes the ZMP support area with, if it does
@@ -780,7 +1161,9 @@ impl Pipeline {
 
     /// Runs the whole recording: a first pass finds the loaded contacts and the double-support
     /// intervals, a second computes every sample and hands it to `sink` with the per-contact
-    /// results and the sample's workspace (sole poses). The per-sample step allocates nothing; the buffers are allocated once here.
+    /// results and the sample's workspace (sole poses). With [`Pipeline::with_zmp_area`] each
+    /// sample also runs [`Pipeline::zmp_area_step`] with one warm-started workspace. The
+    /// per-sample steps allocate nothing; the buffers are allocated once here.
     pub fn run<E>(
         &self,
         recording: &Recording,
@@ -809,6 +1192,7 @@ impl Pipeline {
             .copied()
             .unwrap_or(Plane::horizontal(0.0));
         let mut next = 0; // cursor into `intervals`
+        let mut area = self.zmp_area.as_ref().map(|_| self.area_workspace());
         for s in 0..n {
             recording.load_sample(s, &mut ws);
             while next < intervals.len() && intervals[next].last < s {
@@ -820,13 +1204,15 @@ impl Pipeline {
                 time: recording.time[s],
                 wrenches: &ws.wrenches,
                 gravito_inertial: &ws.gravito_inertial,
+                com_velocity: &ws.com_velocity,
                 soles: &ws.soles,
                 double_support: ds,
             };
             let mut result = self.sample(&input, &mut contacts, &mut reference);
-            if let Some(friction) = &self.zmp_area {
-                result.zmp_area_margin =
-                    self.zmp_area_margin(&result, &ws.soles, friction, &ws.gravito_inertial);
+            if let Some(area) = area.as_mut() {
+                let m = self.zmp_area_step(&result, &input, area);
+                result.zmp_area_margin = m.zmp;
+                result.dcm_area_margin = m.dcm;
             }
             sink(&result, &contacts, &ws)?;
         }

@@ -60,6 +60,8 @@ pub struct PlotData {
     pub zmp: Vec<P3>,
     /// Honda's virtual ZMP.
     pub honda: Vec<P3>,
+    /// The capture point (DCM) on the sample's plane.
+    pub dcm: Vec<P3>,
     /// Each contact's own CoP.
     pub contact_cops: Vec<Vec<P3>>,
     /// CoP–ZMP distance, m.
@@ -123,6 +125,7 @@ impl PlotData {
             cop: Vec::with_capacity(cap),
             zmp: Vec::with_capacity(cap),
             honda: Vec::with_capacity(cap),
+            dcm: Vec::with_capacity(cap),
             contact_cops: vec![Vec::with_capacity(cap); contact_names.len()],
             distance: Vec::with_capacity(cap),
             force_residual: Vec::with_capacity(cap),
@@ -244,6 +247,7 @@ impl PlotData {
         self.zmp.push(s.zmp.as_ref().ok().and_then(p));
         self.honda
             .push(s.honda.as_ref().ok().and_then(|h| p(&h.point)));
+        self.dcm.push(s.dcm.as_ref().ok().and_then(p));
         for (series, c) in self.contact_cops.iter_mut().zip(contacts) {
             series.push(c.cop.as_ref().ok().and_then(p));
         }
@@ -433,6 +437,7 @@ fn top_view<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> 
         .iter()
         .chain(&d.zmp)
         .chain(&d.honda)
+        .chain(&d.dcm)
         .chain(d.contact_cops.iter().flatten())
         .flatten()
         .chain(d.polygons.iter().flatten())
@@ -559,6 +564,9 @@ fn top_view<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, d: &PlotData) -> 
     }
     if line(&d.honda, color("honda"), 1)? {
         items.push(("Honda virtual ZMP".into(), Key::Line(color("honda"), 1)));
+    }
+    if line(&d.dcm, color("dcm"), 1)? {
+        items.push(("capture point (DCM)".into(), Key::Line(color("dcm"), 1)));
     }
     legend(&legend_area.margin(60, 0, 0, 0), &items, 13, true)?;
     root.present().map_err(err)

@@ -229,9 +229,16 @@ impl Timeline {
             time: Vec::with_capacity(frames),
             phase: Vec::with_capacity(frames),
             loaded: Vec::with_capacity(frames),
-            series: vec![Series::with_capacity(frames, envelope); NS],
-            contact_force: vec![Series::with_capacity(frames, envelope); k],
-            contact_cop: vec![(Vec::with_capacity(frames), Vec::with_capacity(frames)); k],
+            // Built one by one: `vec![x; n]` clones, and a cloned `Vec` drops the capacity.
+            series: (0..NS)
+                .map(|_| Series::with_capacity(frames, envelope))
+                .collect(),
+            contact_force: (0..k)
+                .map(|_| Series::with_capacity(frames, envelope))
+                .collect(),
+            contact_cop: (0..k)
+                .map(|_| (Vec::with_capacity(frames), Vec::with_capacity(frames)))
+                .collect(),
             feet: (0..k)
                 .map(|i| Vec::with_capacity(frames * 2 * foot(i).len()))
                 .collect(),
@@ -460,7 +467,7 @@ impl Sink for Timeline {
     /// pipeline computes it).
     fn sample(&mut self, v: &SampleView<'_>) -> std::io::Result<()> {
         let (s, ws, pipeline) = (v.result, v.workspace, v.pipeline);
-        self.add(s, v.contacts, &ws.soles, None, || {
+        self.add(s, v.contacts, &ws.soles, s.dcm.ok(), || {
             pipeline.support_polygon(s.loaded, &ws.soles, &s.plane)
         });
         if let Some(friction) = pipeline.zmp_area_friction() {
@@ -562,6 +569,9 @@ mod tests {
             }),
             margin: Ok(0.04),
             zmp_area_margin: Err(Status::NotRequested),
+            dcm: Err(Status::NotRequested),
+            dcm_margin: Err(Status::NotRequested),
+            dcm_area_margin: Err(Status::NotRequested),
         }
     }
 
@@ -577,6 +587,7 @@ mod tests {
             normal_force: Ok(300.0),
             cop: Ok(Point3::new(0.0, 0.1, 0.0)),
             loaded: true,
+            ..ContactResult::EMPTY
         }; 2];
         for i in 0..n {
             let s = sample(i, if i == spike_at { 0.05 } else { 0.0 });

@@ -37,8 +37,10 @@ fn number<T>(r: &Result<T, impl Sized>, f: impl FnOnce(&T) -> f64) -> Cell {
 }
 
 /// Every column of a sample, in order: `time`, `phase`, `terrain`, `loaded`; per contact
-/// `normal_force`, `loaded`, `cop.x y z`, `cop.status`; then the net CoP, the plane normal,
-/// Honda's virtual ZMP, the model ZMP, the CoP–ZMP distance and residuals, the margins. **Add
+/// `normal_force`, `loaded`, `cop.x y z`, `cop.status`, `friction_usage(.status)`,
+/// `cwc_margin(.status)`; then the net CoP, the plane normal, Honda's virtual ZMP, the model ZMP,
+/// the CoP–ZMP distance and residuals, the margins, the capture point (`dcm.x y z`, `dcm.status`)
+/// and its margins. **Add
 /// a column here** (and in `docs/formats.md`): the CSV, its header and the Python columns
 /// follow.
 #[inline]
@@ -55,6 +57,14 @@ pub fn visit(s: &SampleResult, contacts: &[ContactResult], v: &mut impl CellVisi
         v.contact_cell(i, "cop.y", number(&c.cop, |p| p.y));
         v.contact_cell(i, "cop.z", number(&c.cop, |p| p.z));
         v.contact_cell(i, "cop.status", Code(status_code(&c.cop)));
+        v.contact_cell(i, "friction_usage", number(&c.friction_usage, |u| *u));
+        v.contact_cell(
+            i,
+            "friction_usage.status",
+            Code(status_code(&c.friction_usage)),
+        );
+        v.contact_cell(i, "cwc_margin", number(&c.cwc_margin, |m| *m));
+        v.contact_cell(i, "cwc_margin.status", Code(status_code(&c.cwc_margin)));
     }
     v.sample_cell("cop.x", number(&s.cop, |c| c.point.x));
     v.sample_cell("cop.y", number(&s.cop, |c| c.point.y));
@@ -90,6 +100,17 @@ pub fn visit(s: &SampleResult, contacts: &[ContactResult], v: &mut impl CellVisi
         "zmp_area_margin.status",
         Code(status_code(&s.zmp_area_margin)),
     );
+    v.sample_cell("dcm.x", number(&s.dcm, |p| p.x));
+    v.sample_cell("dcm.y", number(&s.dcm, |p| p.y));
+    v.sample_cell("dcm.z", number(&s.dcm, |p| p.z));
+    v.sample_cell("dcm.status", Code(status_code(&s.dcm)));
+    v.sample_cell("dcm_margin", number(&s.dcm_margin, |m| *m));
+    v.sample_cell("dcm_margin.status", Code(status_code(&s.dcm_margin)));
+    v.sample_cell("dcm_area_margin", number(&s.dcm_area_margin, |m| *m));
+    v.sample_cell(
+        "dcm_area_margin.status",
+        Code(status_code(&s.dcm_area_margin)),
+    );
 }
 
 /// The column names for contacts `contact_names`, in order (`left.normal_force`, …).
@@ -98,7 +119,8 @@ pub fn visit(s: &SampleResult, contacts: &[ContactResult], v: &mut impl CellVisi
 /// use copzmp::analysis::sinks::columns::names;
 /// let n = names(&["left".to_string()]);
 /// assert_eq!(&n[..5], ["time", "phase", "terrain", "loaded", "left.normal_force"]);
-/// assert_eq!(n.last().unwrap(), "zmp_area_margin.status");
+/// assert!(n.contains(&"left.friction_usage".to_string()) && n.contains(&"left.cwc_margin.status".to_string()));
+/// assert_eq!(n.last().unwrap(), "dcm_area_margin.status");
 /// ```
 pub fn names(contact_names: &[String]) -> Vec<String> {
     struct Names<'a>(&'a [String], Vec<String>);

@@ -17,6 +17,10 @@ pub struct CenterOfMass {
     pub table: usize,
     /// Columns of the CoM position, world, m.
     pub com: [usize; 3],
+    /// Columns of the CoM velocity, world, m/s (optional: central differences without).
+    pub velocity: Option<[usize; 3]>,
+    /// The table's `time` column (for the central differences).
+    pub time: Option<usize>,
     /// Columns of the CoM acceleration, world, m/s².
     pub acceleration: [usize; 3],
     /// Columns of the rate of angular momentum about the CoM, world axes, N·m.
@@ -38,6 +42,10 @@ impl CenterOfMass {
         let com = cx.columns(table, "com", ["x", "y", "z"])?;
         let acceleration = cx.columns(table, "com", ["ax", "ay", "az"])?;
         let t = cx.table_at(table);
+        let has_velocity = t.index_of("com.vx").is_some()
+            || t.index_of("com.vy").is_some()
+            || t.index_of("com.vz").is_some();
+        let time = t.index_of("time");
         let angular_momentum_rate = if t.index_of("hdot.x").is_some()
             || t.index_of("hdot.y").is_some()
             || t.index_of("hdot.z").is_some()
@@ -46,14 +54,50 @@ impl CenterOfMass {
         } else {
             None
         };
+        let velocity = if has_velocity {
+            Some(cx.columns(table, "com", ["vx", "vy", "vz"])?)
+        } else {
+            None
+        };
         Ok(Self {
             table,
             com,
+            velocity,
+            time,
             acceleration,
             angular_momentum_rate,
             mass,
             gravity: cx.trial.gravity,
         })
+    }
+}
+
+impl CenterOfMass {
+    /// The CoM velocity at `sample`: the `com.v*` columns, else the central difference of the
+    /// positions over the neighbouring rows (one-sided at the ends). `None` when a cell is
+    /// missing or the table has one row.
+    fn velocity(&self, t: &Table, sample: usize) -> Option<Vec3> {
+        if let Some(v) = &self.velocity {
+            let v = cells(t, v, sample).ok()?;
+            return Some(Vec3::new(v[0], v[1], v[2]));
+        }
+        let n = t.rows();
+        let time = self.time?;
+        if n < 2 || sample >= n {
+            return None;
+        }
+        let (a, b) = if sample == 0 {
+            (0, 1)
+        } else if sample + 1 >= n {
+            (n - 2, n - 1)
+        } else {
+            (sample - 1, sample + 1)
+        };
+        let pa = cells(t, &self.com, a).ok()?;
+        let pb = cells(t, &self.com, b).ok()?;
+        let ta = cells(t, &[time], a).ok()?[0];
+        let tb = cells(t, &[time], b).ok()?[0];
+        Some(Vec3::new(pb[0] - pa[0], pb[1] - pa[1], pb[2] - pa[2]) / (tb - ta))
     }
 }
 
@@ -68,10 +112,11 @@ impl BodySource for CenterOfMass {
         &self,
         sample: usize,
         tables: &[Table],
-        _ws: &mut BodyWorkspace,
+        ws: &mut BodyWorkspace,
         _frames: &mut ContactFrames<'_>,
     ) -> Result<Wrench, Status> {
         let t = &tables[self.table];
+        ws.com_velocity = self.velocity(t, sample);
         let g = cells(t, &self.com, sample)?;
         let a = cells(t, &self.acceleration, sample)?;
         let h = match &self.angular_momentum_rate {

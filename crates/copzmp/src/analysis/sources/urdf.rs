@@ -79,6 +79,7 @@ impl BodySource for UrdfBody {
         for (sensor, source) in frames.sensors.iter_mut().zip(frames.contacts) {
             *sensor = source.sensor_motion(&kin);
         }
+        ws.com_velocity = Some(centroidal::centroidal_dynamics(&kin).com_velocity);
         let gi = centroidal::whole_body_gravito_inertial_wrench(&kin, self.gravity); // eqs. (8)–(9)
         if gi.is_finite() {
             Ok(gi)
@@ -91,6 +92,7 @@ impl BodySource for UrdfBody {
         BodyWorkspace {
             data: Some(Data::new(&self.model)),
             state: Some(self.motion.new_state(&self.model)),
+            com_velocity: None,
         }
     }
 
