@@ -2,8 +2,9 @@
 
 use crate::convert::*;
 use copzmp::balance::{
-    center_of_pressure, gravito_inertial_wrench, pseudo_cop_zmp, pseudo_cop_zmp_weighted,
-    stairs_cop_zmp, virtual_zmp_honda, zero_moment_point, PlaneContact, PseudoCopZmp, Undefined,
+    capture_point, center_of_pressure, gravito_inertial_wrench, pseudo_cop_zmp,
+    pseudo_cop_zmp_weighted, stairs_cop_zmp, virtual_zmp_honda, zero_moment_point, PlaneContact,
+    PseudoCopZmp, Undefined,
 };
 use copzmp::spatial::{central_axis, noncentral_axis, Point3, Vec3};
 use numpy::{PyReadonlyArrayDyn, PyUntypedArrayMethods};
@@ -427,6 +428,59 @@ pub(crate) fn axis_batch<'py>(
 }
 
 /// Adds this area's functions and classes to the extension module.
+/// The capture point (DCM) per row (`balance::capture_point`; Pratt et al. 2006, Englsberger
+/// et al. 2015): `ξ = c + ċ/ω`, `ω = √(|g|/h)`, `h` the CoM height above the plane along its
+/// normal. Returns `{point (N, 3)` (on the plane), `dcm (N, 3)`, `omega (N,)`, `status}`.
+#[pyfunction]
+pub(crate) fn capture_point_batch<'py>(
+    py: Python<'py>,
+    com: PyReadonlyArrayDyn<'py, f64>,
+    com_velocity: PyReadonlyArrayDyn<'py, f64>,
+    planes_: PyReadonlyArrayDyn<'py, f64>,
+    gravity: [f64; 3],
+) -> PyResult<Bound<'py, PyDict>> {
+    let c = rows::<3>("com", &com)?;
+    let v = rows::<3>("com_velocity", &com_velocity)?;
+    let pl = rows::<6>("plane", &planes_)?;
+    let n = sample_count(&[
+        ("com", c.n, c.single),
+        ("com_velocity", v.n, v.single),
+        ("plane", pl.n, pl.single),
+    ])?;
+    let planes = planes("plane", &pl)?;
+    let g = Vec3::from(gravity);
+    let out = py.detach(|| {
+        let mut o = Out::default();
+        let (cp, dc, om) = (
+            o.float("point", 3, n),
+            o.float("dcm", 3, n),
+            o.float("omega", 1, n),
+        );
+        let st = o.codes("status", n);
+        for i in 0..n {
+            let r = planes.get(i).and_then(|plane| {
+                capture_point(&Point3::from(c.get(i)), &Vec3::from(v.get(i)), &plane, &g)
+            });
+            match r {
+                Ok(x) => {
+                    o.push(cp, &p3(&x.point));
+                    o.push(dc, &p3(&x.dcm));
+                    o.push(om, &[x.omega]);
+                    o.code(st, 0);
+                }
+                Err(e) => {
+                    for k in [cp, dc, om] {
+                        o.nan(k);
+                    }
+                    o.code(st, status_index(e.code()));
+                }
+            }
+        }
+        o
+    });
+    out.into_dict(py, n)
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(center_of_pressure_batch, m)?)?;
     m.add_function(wrap_pyfunction!(zero_moment_point_batch, m)?)?;
@@ -434,5 +488,6 @@ pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(pseudo_cop_zmp_batch, m)?)?;
     m.add_function(wrap_pyfunction!(virtual_zmp_honda_batch, m)?)?;
     m.add_function(wrap_pyfunction!(axis_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(capture_point_batch, m)?)?;
     Ok(())
 }

@@ -9,48 +9,14 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-/// Status codes: index `k` of a `status` array means `STATUS_CODES[k]`. `ok` (0) is a defined
-/// value; the others are the library's `Undefined::code()`, `analysis::Status::code()`,
-/// `CombineError::code()` and `ZmpAreaError::code()`, and `no_axis` for a wrench without the
-/// requested axis. The last, `unknown`, stands for a code added to the library after this table.
-pub(crate) const STATUS_CODES: [&str; 30] = [
-    "ok",
-    "no_contact",
-    "non_finite",
-    "opposed_planes",
-    "weight_out_of_range",
-    "no_axis",
-    "missing_data",
-    "flight",
-    "no_body",
-    "not_applicable",
-    "too_many_planes",
-    "no_footprint",
-    "more_than_two_planes",
-    "no_contact_surface",
-    "com_not_above_plane",
-    "infeasible",
-    "unbounded",
-    "solver_failed",
-    "bad_plane",
-    "polygon",
-    "too_many_generators",
-    "lp_budget",
-    "contact",
-    "bad_tolerance",
-    "invalid_geometry",
-    "no_analog_data",
-    "unsupported_type",
-    "bad_calibration",
-    "missing_parameter",
-    "unknown",
-];
+/// Status codes: index `k` of a `status` array means `STATUS_CODES[k]`, the library's one list
+/// ([`copzmp::analysis::STATUS_CODES`]); its last, `unknown`, stands for a code not in it.
+pub(crate) use copzmp::analysis::STATUS_CODES;
 
+/// The index of `code` in [`STATUS_CODES`], as a `status` array's `uint8`.
 pub(crate) fn status_index(code: &str) -> u8 {
-    STATUS_CODES
-        .iter()
-        .position(|c| *c == code)
-        .unwrap_or(STATUS_CODES.len() - 1) as u8
+    const _: () = assert!(STATUS_CODES.len() <= 256, "status codes are uint8");
+    copzmp::analysis::status_index(code) as u8
 }
 
 /// The terrain cases of `pseudo_cop_zmp` (`case` arrays), index = code.

@@ -3,8 +3,8 @@
 use crate::convert::*;
 use copzmp::spatial::{Point3, Pose, Rotation, Vec3};
 use copzmp::support::{
-    default_plane, full_zmp_support_area, zmp_support_area, ContactSurface, PlaneFrame, Point2,
-    SupportPolygon, ZmpAreaSettings,
+    contact_usage, default_plane, full_zmp_support_area, zmp_support_area, ContactSurface,
+    ContactWrenchCone, FrictionPyramid, PlaneFrame, Point2, SupportPolygon, ZmpAreaSettings,
 };
 use numpy::{IntoPyArray, PyArray2, PyArrayMethods, PyReadonlyArrayDyn};
 use pyo3::exceptions::PyValueError;
@@ -352,10 +352,73 @@ pub(crate) fn zmp_support_margin_batch<'py>(
 }
 
 /// Adds this area's functions and classes to the extension module.
+/// Friction usage per row of one contact (`support::contact_usage`): `|f_t| / (μ f_n)` in its
+/// contact frame, the torsional usage when it has torsional friction, and the margin of the
+/// wrench to its contact wrench cone (inner pyramid; faces after Caron, Pham & Nakamura, RSS
+/// 2015). Returns `{friction_usage, torsional_usage, cwc_margin, normal_force, status,
+/// cwc_status}`: `cwc_status` is the margin's own status (`degenerate_cwc` when the cone has no
+/// 6-D faces); `torsional_usage` is NaN for a contact without torsional friction.
+#[pyfunction]
+pub(crate) fn contact_usage_batch<'py>(
+    py: Python<'py>,
+    contact: Bound<'_, ContactSurfacePy>,
+    wrenches: PyReadonlyArrayDyn<'py, f64>,
+    points: PyReadonlyArrayDyn<'py, f64>,
+    min_normal_force: f64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let surface = contact.get().surface;
+    let w = rows::<6>("wrenches", &wrenches)?;
+    let p = rows::<3>("points", &points)?;
+    let n = sample_count(&[("wrenches", w.n, w.single), ("points", p.n, p.single)])?;
+    let cone = ContactWrenchCone::of_contact(&surface, FrictionPyramid::Inner);
+    let out = py.detach(|| {
+        let mut o = Out::default();
+        let (fu, tu, cm, nf) = (
+            o.float("friction_usage", 1, n),
+            o.float("torsional_usage", 1, n),
+            o.float("cwc_margin", 1, n),
+            o.float("normal_force", 1, n),
+        );
+        let st = o.codes("status", n);
+        let cst = o.codes("cwc_status", n);
+        for i in 0..n {
+            match contact_usage(
+                &surface,
+                cone.as_ref().ok(),
+                &wrench(w.get(i), p.get(i)),
+                min_normal_force,
+            ) {
+                Ok(u) => {
+                    o.push(fu, &[u.friction_usage]);
+                    o.push(tu, &[u.torsional_usage.unwrap_or(f64::NAN)]);
+                    o.push(cm, &[u.cwc_margin.unwrap_or(f64::NAN)]);
+                    o.push(nf, &[u.normal_force]);
+                    o.code(st, 0);
+                    let code = match &cone {
+                        Err(e) => status_index(e.code()),
+                        Ok(_) => 0,
+                    };
+                    o.code(cst, code);
+                }
+                Err(e) => {
+                    for k in [fu, tu, cm, nf] {
+                        o.nan(k);
+                    }
+                    o.code(st, status_index(e.code()));
+                    o.code(cst, status_index(e.code()));
+                }
+            }
+        }
+        o
+    });
+    out.into_dict(py, n)
+}
+
 pub(crate) fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(support_polygon_of_contacts, m)?)?;
     m.add_function(wrap_pyfunction!(zmp_support_area_py, m)?)?;
     m.add_function(wrap_pyfunction!(zmp_support_margin_batch, m)?)?;
+    m.add_function(wrap_pyfunction!(contact_usage_batch, m)?)?;
     m.add_class::<SupportPolygonPy>()?;
     m.add_class::<ContactSurfacePy>()?;
     Ok(())

@@ -57,3 +57,35 @@ def test_contact_surface_rejects_bad_pose():
         copzmp.ContactSurface.rectangle(bad.tolist(), 0.1, 0.05, 0.5)
     with pytest.raises(ValueError):
         copzmp.ContactSurface.rectangle(pose(), -0.1, 0.05, 0.5)
+
+
+def test_capture_point_is_the_textbook_formula_and_flags_bad_rows():
+    com = [[0.1, -0.2, 0.85], [0.0, 0.0, -0.1], [np.nan, 0.0, 1.0]]
+    vel = [[0.4, -0.1, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
+    r = copzmp.capture_point(com, vel)
+    t = np.sqrt(0.85 / 9.81)
+    assert np.abs(r["point"][0] - [0.1 + 0.4 * t, -0.2 - 0.1 * t, 0.0]).max() < 1e-14
+    assert abs(r["omega"][0] - 1 / t) < 1e-12
+    assert copzmp.status_names(r["status"]).tolist() == ["ok", "com_not_above_plane", "non_finite"]
+    assert np.isnan(r["point"][1]).all()
+
+
+def test_contact_usage_and_cwc_margin():
+    sole = copzmp.ContactSurface.rectangle(pose(), 0.1, 0.05, 0.5)
+    # 400 N normal; 100 N, then 250 N tangential at the centre; a CoP off the sole; unloaded.
+    w = [[100, 0, 400, 0, 0, 0], [0, 250, 400, 0, 0, 0], [0, 0, 400, 0, -0.13 * 400, 0],
+         [0, 0, 1, 0, 0, 0]]
+    r = copzmp.contact_usage(sole, w)
+    assert abs(r["friction_usage"][0] - 0.5) < 1e-12 and r["cwc_margin"][0] > 0
+    assert abs(r["friction_usage"][1] - 1.25) < 1e-12 and r["cwc_margin"][1] < 0
+    assert r["friction_usage"][2] == 0.0 and r["cwc_margin"][2] < 0
+    assert copzmp.status_names(r["status"]).tolist() == ["ok", "ok", "ok", "no_contact"]
+    assert copzmp.status_names(r["cwc_status"]).tolist() == ["ok", "ok", "ok", "no_contact"]
+    assert np.isnan(r["torsional_usage"][:3]).all()
+    tip = copzmp.ContactSurface.polygon(pose(), [[0.0, 0.0]], 0.5)
+    r = copzmp.contact_usage(tip, [[10, 0, 400, 0, 0, 0]])
+    assert copzmp.status_names(r["cwc_status"]).tolist() == ["degenerate_cwc"]
+    assert abs(r["friction_usage"][0] - 0.05) < 1e-12
+    soft = copzmp.ContactSurface.rectangle(pose(), 0.1, 0.05, 0.5, torsional_friction=0.02)
+    r = copzmp.contact_usage(soft, [[0, 0, 400, 0, 0, 3.0]])
+    assert abs(r["torsional_usage"][0] - 3.0 / 8.0) < 1e-12

@@ -7,7 +7,7 @@ Array conventions (all float64, SI units, world frame z-up):
 - planes: ``(N, 6)`` or one ``(6,)`` ``[px py pz nx ny nz]`` (a point and a normal; default the
   floor ``z = 0``, normal ``+z``);
 - every result is a dict of arrays with a ``status`` array (``uint8``): 0 is ``"ok"``, any other
-  value ``k`` means ``STATUS_CODES[k]`` (the Rust library's ``Undefined::code()``): the numbers of
+  value ``k`` means ``STATUS_CODES[k]`` (the Rust library's ``analysis::STATUS_CODES``): the numbers of
   such a sample are NaN, and the status says why. :func:`status_names` turns codes into strings.
 
 Inputs of other dtypes are converted to float64 (integers, float32); anything that cannot be
@@ -49,6 +49,8 @@ __all__ = [
     "support_polygon_of_contacts",
     "zmp_support_area",
     "zmp_support_margin",
+    "capture_point",
+    "contact_usage",
     "Model",
     "read_c3d_plates",
     "lowpass",
@@ -297,6 +299,40 @@ def zmp_support_margin(
     return _copzmp.zmp_support_margin_batch(
         list(contacts), _f64("coms", coms, 3), _f64("points", points, 3), _plane_list(plane),
         float(tolerance),
+    )
+
+
+def capture_point(
+    com: ArrayLike,
+    com_velocity: ArrayLike,
+    plane: ArrayLike = None,
+    gravity: Sequence[float] = STANDARD_GRAVITY,
+) -> Dict[str, _np.ndarray]:
+    """Per row: the capture point (DCM) ``ξ = c + ċ/ω``, ``ω = √(|g|/h)``, ``h`` the CoM height
+    above the plane along its normal; ``point`` is ``ξ`` projected on the plane, ``dcm`` the 3-D
+    ``ξ`` (see docs/theory.md for the choice off horizontal ground)."""
+    return _copzmp.capture_point_batch(
+        _f64("com", com, 3),
+        _f64("com_velocity", com_velocity, 3),
+        _plane("plane", plane),
+        [float(g) for g in gravity],
+    )
+
+
+def contact_usage(
+    contact: "ContactSurface",
+    wrenches: ArrayLike,
+    points: ArrayLike = None,
+    min_normal_force: float = DEFAULT_MIN_NORMAL_FORCE,
+) -> Dict[str, _np.ndarray]:
+    """Per row, for one contact: the friction usage ``|f_t| / (μ f_n)`` (> 1 slips), the
+    torsional usage (NaN without torsional friction), the signed margin of the wrench to the
+    contact's wrench cone (inner pyramid) and the normal force."""
+    return _copzmp.contact_usage_batch(
+        contact,
+        _f64("wrenches", wrenches, 6),
+        _points("points", points),
+        float(min_normal_force),
     )
 
 

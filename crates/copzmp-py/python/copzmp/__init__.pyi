@@ -126,6 +126,14 @@ def zmp_support_margin(contacts: Iterable[ContactSurface], coms: ArrayLike, poin
                        plane: ArrayLike = ..., tolerance: float = ...) -> Result:
     """Per row: the pendular area for the CoM and the signed margin of the point (m)."""
 
+def capture_point(com: ArrayLike, com_velocity: ArrayLike, plane: ArrayLike = ...,
+                  gravity: Sequence[float] = ...) -> Result:
+    """Per row: the capture point (DCM) on the plane: ``point``, ``dcm`` (3-D), ``omega``."""
+
+def contact_usage(contact: ContactSurface, wrenches: ArrayLike, points: ArrayLike = ...,
+                  min_normal_force: float = ...) -> Result:
+    """Per row: ``friction_usage``, ``torsional_usage``, ``cwc_margin``, ``normal_force``."""
+
 class Model:
     """A multibody model from URDF."""
     name: str

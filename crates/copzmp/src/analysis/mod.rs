@@ -132,9 +132,16 @@ impl From<Undefined> for Status {
 /// Every status code the library writes, in one list: index `k` of a status array (Python)
 /// means `STATUS_CODES[k]`. `ok` (0) is a defined value; then the codes of
 /// [`Undefined`], [`Status`], `balance::CombineError`,
-/// `support::ZmpAreaError`, and `no_axis` for a wrench without the requested axis. The last,
-/// `unknown`, stands for a code added to the library after a caller's copy of this table.
-pub const STATUS_CODES: [&str; 28] = [
+/// `support::ZmpAreaError`, `support::UsageError`, the C3D plates' `io::c3d::PlateStatus`, and
+/// `no_axis` for a wrench without the requested axis. The last, `unknown`, stands for a code
+/// added to the library after a caller's copy of this table.
+///
+/// ```
+/// use copzmp::analysis::{Status, STATUS_CODES};
+/// assert!(Status::ALL.iter().all(|s| STATUS_CODES.contains(&s.code())));
+/// assert!(STATUS_CODES.contains(&copzmp::support::UsageError::Degenerate { rank: 3 }.code()));
+/// ```
+pub const STATUS_CODES: [&str; 34] = [
     "ok",
     "no_contact",
     "non_finite",
@@ -162,6 +169,12 @@ pub const STATUS_CODES: [&str; 28] = [
     "no_friction",
     "not_requested",
     "area_failed",
+    "degenerate_cwc",
+    "invalid_geometry",
+    "no_analog_data",
+    "unsupported_type",
+    "bad_calibration",
+    "missing_parameter",
     "unknown",
 ];
 
