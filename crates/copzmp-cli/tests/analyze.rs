@@ -441,7 +441,31 @@ fn flat_ground_weight_shift() {
             );
         }
     }
+    // The capture point, textbook form on flat ground: ξ = c + ċ √(z/g) on the floor, the CoM
+    // velocity by central differences of the com.csv positions (one-sided at the ends), as the
+    // CoM source documents; no friction given: usage not requested.
+    for (k, row) in csv.rows.iter().enumerate() {
+        let (a, b) = (k.saturating_sub(1), (k + 1).min(SAMPLES - 1));
+        let (ra, rb) = (&s.rows[a], &s.rows[b]);
+        let v = scale(sub(rb.com, ra.com), 1.0 / (rb.t - ra.t));
+        let c = s.rows[k].com;
+        let xi = add(c, scale(v, (c[2] / G).sqrt()));
+        close(
+            csv.point(row, "dcm"),
+            [xi[0], xi[1], 0.0],
+            "DCM",
+            s.rows[k].t,
+        );
+        assert_eq!(csv.cell(row, "dcm.status"), "ok");
+        assert_eq!(csv.cell(row, "left.friction_usage.status"), "not_requested");
+        assert_eq!(csv.cell(row, "dcm_area_margin.status"), "not_requested");
+        assert_eq!(csv.cell(row, "dcm_margin.status"), "no_footprint");
+    }
     let sum = summary(&out);
+    // No footprints: no polygon for the capture point either.
+    assert!(sum["min_dcm_margin"].is_null(), "{}", sum["min_dcm_margin"]);
+    assert!(sum["contacts"][0]["max_friction_usage"].is_null());
+    assert_eq!(num(&sum["contacts"][0]["slipping_samples"]), 0.0);
     assert_eq!(num(&sum["samples"]), SAMPLES as f64);
     assert!((num(&sum["duration"]) - 3.0).abs() < 1e-12);
     // Double support: 1 < t < 2 with both forces ≥ 5 N: t = 1.01 … 1.99, 99 samples.
@@ -459,6 +483,60 @@ fn flat_ground_weight_shift() {
             .count() as f64
     );
     check_plots_and_report(&out);
+}
+
+/// A contact whose tangential force exceeds its friction is flagged: the flat weight shift's
+/// feet carry `a_x / g = 0.051` of their normal force sideways, so with `friction = 0.04` each
+/// loaded foot's usage is `0.051 / 0.04 = 1.27` (`<c>.friction_usage`), the CLI summary prints
+/// `SLIPPING` for both, and so do `summary.json` and the report.
+#[test]
+fn a_slipping_foot_is_flagged() {
+    let dir = tmp("slipping");
+    let s = flat();
+    let trial = s.write(&dir);
+    let toml = std::fs::read_to_string(&trial).unwrap().replace(
+        "file = \"truth.csv\" }\n",
+        "file = \"truth.csv\" }\nfriction = 0.04\n",
+    );
+    std::fs::write(&trial, toml).unwrap();
+    let out = dir.join("out");
+    let run = copzmp(
+        &[
+            "analyze",
+            trial.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ],
+        &dir,
+    );
+    ok(&run);
+    let stdout = String::from_utf8_lossy(&run.stdout);
+    for c in ["left", "right"] {
+        assert!(stdout.contains(&format!("SLIPPING: {c} ")), "{stdout}");
+    }
+    let csv = Csv::read(&out.join("timeseries.csv"));
+    no_bare_nan(&csv);
+    let usage = 0.5 / G / 0.04;
+    let mut loaded = 0;
+    for row in &csv.rows {
+        if csv.cell(row, "left.loaded") == "1" {
+            assert!((csv.num(row, "left.friction_usage") - usage).abs() < 1e-12);
+            // No footprint: no wrench cone to compare with.
+            assert_eq!(csv.cell(row, "left.cwc_margin.status"), "no_footprint");
+            loaded += 1;
+        } else {
+            assert_eq!(csv.cell(row, "left.friction_usage.status"), "no_contact");
+        }
+    }
+    let sum = summary(&out);
+    assert_eq!(num(&sum["contacts"][0]["slipping_samples"]), loaded as f64);
+    assert_eq!(num(&sum["contacts"][0]["first_slip_time"]), 0.0);
+    assert!((num(&sum["contacts"][0]["max_friction_usage"]["max"]) - usage).abs() < 1e-12);
+    let html = std::fs::read_to_string(out.join("report.html")).unwrap();
+    assert!(
+        html.contains("left SLIPPING"),
+        "no SLIPPING row in the report"
+    );
 }
 
 #[test]
