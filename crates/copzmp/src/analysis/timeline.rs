@@ -229,7 +229,7 @@ impl Timeline {
             time: Vec::with_capacity(frames),
             phase: Vec::with_capacity(frames),
             loaded: Vec::with_capacity(frames),
-            // Built one by one: `vec![x; n]` clones, and a cloned `Vec` drops the capacity.
+            // Built one by one: `vec![x; n]` clones, and a clone does not keep the capacity.
             series: (0..NS)
                 .map(|_| Series::with_capacity(frames, envelope))
                 .collect(),
