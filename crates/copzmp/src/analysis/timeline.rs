@@ -40,7 +40,7 @@ const FORCE_QUANTUM: f64 = 1e-2;
 /// The time series of the page: `(key, label, unit kind)`; the unit kind is `m`, `N` or `rad`
 /// (SI, converted to mm, N and degrees by the page). Positions are rounded to 0.01 mm; the
 /// others (small by nature: distance, margins, residual, angle) to four significant digits.
-pub const SERIES: [(&str, &str, &str); 13] = [
+pub const SERIES: [(&str, &str, &str); 14] = [
     ("cop.x", "CoP / pseudo-CoP-ZMP x", "m"),
     ("cop.y", "CoP / pseudo-CoP-ZMP y", "m"),
     ("zmp.x", "ZMP (model) x", "m"),
@@ -52,6 +52,7 @@ pub const SERIES: [(&str, &str, &str); 13] = [
     ("distance", "CoP–ZMP distance", "m"),
     ("margin", "CoP margin to the support polygon", "m"),
     ("zmp_area_margin", "ZMP margin to the ZMP support area", "m"),
+    ("dcm_margin", "capture-point margin to the support polygon", "m"),
     ("force_residual", "force residual |R^c + R^gi|", "N"),
     ("honda.angle", "Honda violation angle", "rad"),
 ];
@@ -428,13 +429,11 @@ impl Timeline {
                 "label": "max Honda violation angle", "value": h.max, "unit": "rad"}),
             );
         }
-        for key in ["dcm_margin", "min_dcm_margin"] {
-            if let Some(m) = summary_value.get(key) {
-                if let (Some(t), Some(v)) = (m.get("time"), m.get("min")) {
-                    marks.push(serde_json::json!({"t": t, "kind": "worst", "key": key,
-                        "label": "min capture-point margin", "value": v, "unit": "m"}));
-                }
-            }
+        if let Some(m) = &summary.min_dcm_margin {
+            marks.push(
+                serde_json::json!({"t": m.time, "kind": "worst", "key": "dcm_margin",
+                "label": "min capture-point margin", "value": m.min, "unit": "m"}),
+            );
         }
         marks.extend(events(&summary_value));
         let colors: serde_json::Map<String, Value> = COLORS
@@ -522,6 +521,7 @@ fn sample_values(s: &SampleResult, capture_point: Option<Point3>) -> [Option<f64
         s.agreement.ok().map(|a| a.distance),
         s.margin.ok(),
         s.zmp_area_margin.ok(),
+        s.dcm_margin.ok(),
         s.agreement.ok().map(|a| a.force_residual.norm()),
         honda.map(|h| h.violation_angle),
     ]

@@ -216,7 +216,8 @@
     rows.push(['loaded', names.length ? names.join(' + ') : 'none']);
     POINTS.forEach(function (p) { rows.push([p.label + ' (x, y)', point(p.key, k)]); });
     [['distance', 'CoP–ZMP distance'], ['margin', 'CoP margin to the support polygon'],
-      ['zmp_area_margin', 'ZMP margin to the ZMP support area'], ['force_residual', 'force residual'],
+      ['zmp_area_margin', 'ZMP margin to the ZMP support area'],
+      ['dcm_margin', 'capture-point margin to the support polygon'], ['force_residual', 'force residual'],
       ['honda.angle', 'Honda violation angle']].forEach(function (r) {
       var s = series(r[0]);
       if (s) rows.push([r[1], fmt(s.v[k], s.unit)]);
@@ -233,7 +234,7 @@
     { title: 'x against time', unit: 'm', lines: [['cop.x', 'cop'], ['zmp.x', 'zmp'], ['honda.x', 'honda'], ['dcm.x', 'dcm']] },
     { title: 'y against time', unit: 'm', lines: [['cop.y', 'cop'], ['zmp.y', 'zmp'], ['honda.y', 'honda'], ['dcm.y', 'dcm']] },
     { title: 'CoP–ZMP distance', unit: 'm', zero: true, lines: [['distance', 'distance']] },
-    { title: 'Margins (> 0: inside)', unit: 'm', zero: true, lines: [['margin', 'margin'], ['zmp_area_margin', 'zmp_area']] },
+    { title: 'Margins (> 0: inside)', unit: 'm', zero: true, lines: [['margin', 'margin'], ['zmp_area_margin', 'zmp_area'], ['dcm_margin', 'dcm']] },
     { title: 'Normal forces', unit: 'N', zero: true, contacts: true, lines: [] },
     { title: 'Newton–Euler force residual |R^c + R^gi|', unit: 'N', zero: true, lines: [['force_residual', 'force_residual']] },
     { title: 'Honda violation angle', unit: 'rad', zero: true, lines: [['honda.angle', 'honda']] }
