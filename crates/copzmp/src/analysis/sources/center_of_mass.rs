@@ -32,7 +32,8 @@ pub struct CenterOfMass {
 }
 
 impl CenterOfMass {
-    /// The CoM columns of `file`, total mass `mass` (kg).
+    /// The CoM columns of `file`, total mass `mass` (kg); with `[body] lowpass_hz` every column
+    /// read is low-pass filtered ([`LoadContext::lowpass_columns`]).
     pub(crate) fn load(
         file: &Path,
         mass: f64,
@@ -59,6 +60,11 @@ impl CenterOfMass {
         } else {
             None
         };
+        // The CoM velocity columns, when given, are filtered with the positions.
+        let mut read: Vec<usize> = com.iter().chain(&acceleration).copied().collect();
+        read.extend(angular_momentum_rate.iter().flatten());
+        read.extend(velocity.iter().flatten());
+        cx.lowpass_columns(table, &read, cx.trial.motion_lowpass_hz, "body.lowpass_hz")?;
         Ok(Self {
             table,
             com,
