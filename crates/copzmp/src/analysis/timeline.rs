@@ -52,7 +52,7 @@ pub const SERIES: [(&str, &str, &str); 14] = [
     ("distance", "CoP–ZMP distance", "m"),
     ("margin", "CoP margin to the support polygon", "m"),
     ("zmp_area_margin", "ZMP margin to the ZMP support area", "m"),
-    ("dcm_margin", "capture-point margin to the support polygon", "m"),
+    ("dcm_margin", "DCM margin to the support polygon", "m"),
     ("force_residual", "force residual |R^c + R^gi|", "N"),
     ("honda.angle", "Honda violation angle", "rad"),
 ];
