@@ -55,6 +55,7 @@ fn bench(c: &mut Criterion) {
                         time: 0.1,
                         wrenches: black_box(&wrenches),
                         gravito_inertial: &gi,
+                        com_velocity: &Ok(Vec3::new(0.1, 0.0, 0.0)),
                         soles: &soles,
                         double_support: Some(&ds),
                     },

@@ -283,3 +283,140 @@ fn zero_lag_lowpass_does_not_allocate_after_setup() {
     // Error paths too.
     assert_eq!(allocations_in(|| filter.filter_in_place(&mut x[..5])), 0);
 }
+
+/// The exact pendular ZMP support area and margin (`PendularAreaSolver`, the per-sample path
+/// of the trial runner) allocates nothing once its workspace exists: cold and warm starts, two
+/// soles on two planes, and an error path.
+#[test]
+fn exact_zmp_area_margin_does_not_allocate() {
+    use copzmp::spatial::{Pose, Rotation};
+    use copzmp::support::{ContactSurface, FrictionPyramid, PendularAreaSolver};
+    let left = ContactSurface::rectangle(
+        Pose::from_parts(
+            Vec3::new(0.0, 0.1, 0.0).into(),
+            Rotation::from_axis_angle(&Vec3::x_axis(), 0.2),
+        ),
+        0.11,
+        0.05,
+        0.6,
+    )
+    .unwrap();
+    let right =
+        ContactSurface::rectangle(Pose::translation(0.05, -0.1, 0.02), 0.11, 0.05, 0.6).unwrap();
+    let stance = [left, right];
+    let plane = Plane::horizontal(0.0);
+    let mut solver = PendularAreaSolver::new();
+    let zmp = Point3::new(0.01, 0.02, 0.0);
+    let n = allocations_in(|| {
+        let mut sum = 0.0;
+        for k in 0..20 {
+            let com = Point3::new(0.002 * k as f64, 0.0, 0.85);
+            if let Ok(m) = solver.margin(&stance, &plane, &com, &zmp, FrictionPyramid::Inner) {
+                sum += m.margin.signed_distance;
+            }
+        }
+        sum
+    });
+    assert_eq!(n, 0, "exact area margin allocated {n} times");
+    let n = allocations_in(|| {
+        solver
+            .margin(
+                &stance,
+                &plane,
+                &Point3::new(0.0, 0.0, -1.0),
+                &zmp,
+                FrictionPyramid::Inner,
+            )
+            .is_err()
+    });
+    assert_eq!(n, 0, "exact area error path allocated {n} times");
+}
+
+/// The trial runner's per-sample steps with everything on — `Pipeline::sample` (contacts,
+/// friction usage and CWC margins, net point, ZMP, agreement, support polygon, capture point)
+/// and `Pipeline::zmp_area_step` (the exact, warm-started ZMP support area and the ZMP and DCM
+/// margins to it) — allocate nothing once the pipeline and its area workspace exist: one plane,
+/// two planes (the virtual plane), a slipping foot, flight, and missing inputs.
+#[test]
+fn pipeline_steps_with_margins_do_not_allocate() {
+    use copzmp::analysis::pipeline::{ContactResult, SampleInput};
+    use copzmp::analysis::{Pipeline, Status};
+    use copzmp::spatial::Pose;
+    let floor = Plane::horizontal(0.0);
+    let slope = Plane::new(Point3::new(0.0, -0.1, 0.02), Vec3::new(0.0, 0.2, 1.0)).unwrap();
+    let foot = vec![[-0.1, -0.05], [0.1, -0.05], [0.1, 0.05], [-0.1, 0.05]];
+    let p = Pipeline::with_footprints(vec![floor, slope], vec![foot.clone(), foot], 5.0)
+        .unwrap()
+        .with_zmp_area(vec![Some(0.7), Some(0.7)]);
+    let soles = [
+        Some(Pose::translation(0.0, 0.1, 0.0)),
+        Some(Pose::from_parts(
+            Vec3::new(0.0, -0.1, 0.02).into(),
+            copzmp::spatial::Rotation::rotation_between(&Vec3::z(), &slope.normal).unwrap(),
+        )),
+    ];
+    let gi = Ok(gravito_inertial_wrench(
+        40.0,
+        Point3::new(0.01, 0.0, 0.8),
+        Vec3::new(0.1, 0.0, 0.0),
+        Vec3::zeros(),
+        STANDARD_GRAVITY,
+    ));
+    let left = Wrench::force_at(Vec3::new(5.0, 2.0, 200.0), Point3::new(0.01, 0.1, 0.0));
+    let right = Wrench::force_at(Vec3::new(4.0, -3.0, 192.0), Point3::new(0.0, -0.1, 0.02));
+    let slipping = Wrench::force_at(Vec3::new(150.0, 0.0, 200.0), Point3::new(0.0, 0.1, 0.0));
+    let cases: [[Result<Wrench, Status>; 2]; 5] = [
+        [Ok(left), Ok(right)],
+        [
+            Ok(left.plus(&right).at(Point3::new(0.0, 0.1, 0.0))),
+            Ok(Wrench::zero_at(Point3::origin())),
+        ],
+        [Ok(slipping), Ok(right)],
+        [
+            Ok(Wrench::zero_at(Point3::origin())),
+            Ok(Wrench::zero_at(Point3::origin())),
+        ],
+        [Err(Status::MissingData), Ok(right)],
+    ];
+    let velocity = Ok(Vec3::new(0.2, 0.05, 0.0));
+    let mut area = p.area_workspace();
+    let mut contacts = [ContactResult::EMPTY; 2];
+    let mut reference = floor;
+    let mut run = |k: usize, wrenches: &[Result<Wrench, Status>; 2]| {
+        let input = SampleInput {
+            index: k,
+            time: k as f64 * 1e-3,
+            wrenches,
+            gravito_inertial: &gi,
+            com_velocity: &velocity,
+            soles: &soles,
+            double_support: None,
+        };
+        let mut s = p.sample(&input, &mut contacts, &mut reference);
+        let m = p.zmp_area_step(&s, &input, &mut area);
+        s.zmp_area_margin = m.zmp;
+        s.dcm_area_margin = m.dcm;
+        black_box((s, contacts))
+    };
+    // Warm up once (nothing is lazily allocated, but be fair to the solver's first call).
+    let first = run(0, &cases[0]);
+    assert!(
+        first.0.dcm.is_ok() && first.0.dcm_area_margin.is_ok() && first.0.zmp_area_margin.is_ok()
+    );
+    assert!(first
+        .1
+        .iter()
+        .all(|c| c.friction_usage.is_ok() && c.cwc_margin.is_ok()));
+    let n = allocations_in(|| {
+        let mut results = 0;
+        for k in 0..40 {
+            let (s, c) = run(k, &cases[k % cases.len()]);
+            results +=
+                usize::from(s.dcm_area_margin.is_ok()) + usize::from(c[0].friction_usage.is_ok());
+        }
+        results
+    });
+    assert_eq!(n, 0, "the pipeline's margin steps allocated {n} times");
+    let slip = run(2, &cases[2]);
+    assert!(slip.1[0].friction_usage.unwrap() > 1.0);
+}

@@ -67,6 +67,7 @@ fn margin_is_the_distance_to_the_support_polygon_edge() {
                 time: 0.0,
                 wrenches: &[left, right],
                 gravito_inertial: &Err(Status::NoBody),
+                com_velocity: &Err(Status::NoBody),
                 soles: &soles,
                 double_support: None,
             },
@@ -94,6 +95,7 @@ fn margin_is_the_distance_to_the_support_polygon_edge() {
             time: 0.0,
             wrenches: &[vertical(400.0, 0.0, 0.1), vertical(0.0, 0.0, 0.0)],
             gravito_inertial: &Err(Status::NoBody),
+            com_velocity: &Err(Status::NoBody),
             soles: &[None, None],
             double_support: None,
         },
@@ -204,6 +206,7 @@ fn the_per_sample_path_does_not_allocate() {
                 time: rec.time[s],
                 wrenches: &ws.wrenches,
                 gravito_inertial: &ws.gravito_inertial,
+                com_velocity: &ws.com_velocity,
                 soles: &ws.soles,
                 double_support: None,
             },
@@ -253,6 +256,7 @@ fn zmp_area_margin_on_flat_ground_is_the_footprint_margin() {
             time: 0.0,
             wrenches: &[vertical(392.4, 0.04, 0.11)],
             gravito_inertial: &gi,
+            com_velocity: &Ok(Vec3::zeros()),
             soles: &soles,
             double_support: None,
         },
@@ -367,4 +371,267 @@ fn the_report_timeline_does_not_allocate_per_sample() {
         "{} allocations for {n} samples",
         after - before
     );
+}
+/// The analysis's ZMP support-area margin (exact, `PendularAreaSolver`) against the Clarabel LP
+/// path with its default settings (the reference, `support::zmp_support_margin`) on every 7th
+/// sample of the bundled trials (every sample: `cargo run --release -p copzmp-bench --example
+/// exact_area_trials`, figures in docs/benchmarks.md): equal within the LP's achieved tolerance
+/// plus 1e-6 m. The largest difference is printed.
+#[test]
+fn exact_zmp_area_margin_equals_the_lp_on_every_sample_of_the_bundled_trials() {
+    use copzmp::analysis::batch::pipeline_for;
+    use copzmp::support::{zmp_support_margin, ContactSurface, Point2, ZmpAreaSettings};
+    for name in ["flat", "stair", "slope"] {
+        let Ok(trial) = Trial::read(&examples().join(format!("{name}.toml"))) else {
+            println!("skipped: examples/{name}.toml not found");
+            continue;
+        };
+        let rec = Recording::load(&trial).unwrap();
+        let p = pipeline_for(&rec, true).unwrap();
+        let (mut worst, mut compared, mut dcm_compared) = (0.0f64, 0, 0);
+        p.run::<()>(&rec, |s, _, ws| {
+            let Ok(exact) = s.zmp_area_margin else {
+                return Ok(());
+            };
+            if s.index % 7 != 0 {
+                return Ok(());
+            }
+            let mut stance = vec![];
+            for (i, c) in trial.contacts.iter().enumerate() {
+                if s.loaded & (1 << i) != 0 {
+                    let v: Vec<Point2> = c
+                        .footprint
+                        .iter()
+                        .map(|v| Point2::new(v[0], v[1]))
+                        .collect();
+                    stance.push(
+                        ContactSurface::polygon(ws.soles[i].unwrap(), &v, c.friction.unwrap())
+                            .unwrap(),
+                    );
+                }
+            }
+            let com = ws.gravito_inertial.unwrap().point;
+            let lp = zmp_support_margin(
+                &stance,
+                &s.plane,
+                &com,
+                &s.zmp.unwrap(),
+                &ZmpAreaSettings::default(),
+            )
+            .unwrap();
+            let d = (exact - lp.margin.signed_distance).abs();
+            assert!(
+                d <= lp.area.tolerance + 1e-6,
+                "{name} t = {}: exact {exact}, LP {} (tolerance {})",
+                s.time,
+                lp.margin.signed_distance,
+                lp.area.tolerance
+            );
+            if let (Ok(dcm), Ok(m)) = (s.dcm, s.dcm_area_margin) {
+                let l = lp.area.margin_of(&dcm).signed_distance;
+                assert!((m - l).abs() <= lp.area.tolerance + 1e-6);
+                dcm_compared += 1;
+            }
+            worst = worst.max(d);
+            compared += 1;
+            Ok(())
+        })
+        .unwrap();
+        println!("{name}: {compared} samples, largest |exact − LP| = {worst:.3e} m");
+        assert!(
+            compared > rec.samples() / 14,
+            "{name}: {compared} samples compared"
+        );
+        assert!(
+            dcm_compared > rec.samples() / 14,
+            "{name}: {dcm_compared} DCM samples"
+        );
+    }
+}
+
+/// `Pipeline::run` with everything on (exact ZMP support area, capture point, friction usage
+/// and CWC margins) allocates nothing between one sample and the next.
+#[test]
+fn the_full_run_allocates_nothing_per_sample() {
+    use copzmp::analysis::batch::pipeline_for;
+    let Ok(trial) = Trial::read(&examples().join("slope.toml")) else {
+        println!("skipped: examples/slope.toml not found");
+        return;
+    };
+    let rec = Recording::load(&trial).unwrap();
+    let p = pipeline_for(&rec, true).unwrap();
+    let mut counts = Vec::with_capacity(rec.samples());
+    let mut areas = 0;
+    p.run::<()>(&rec, |s, c, _| {
+        counts.push(allocations());
+        areas += usize::from(s.zmp_area_margin.is_ok());
+        assert!(c.iter().any(|c| c.friction_usage.is_ok()) || s.loaded == 0);
+        Ok(())
+    })
+    .unwrap();
+    let grew = counts.windows(2).filter(|w| w[1] != w[0]).count();
+    assert_eq!(grew, 0, "{grew} samples allocated");
+    assert!(areas > rec.samples() / 2, "{areas} areas computed");
+}
+
+/// Friction usage, CWC margin and the capture point through the pipeline, by hand: one foot on
+/// the floor carrying 400 N with 100 N of friction at its centre, μ = 0.5; a CoM at 0.8 m moving
+/// at 0.2 m/s.
+#[test]
+fn usage_and_capture_point_columns_by_hand() {
+    use copzmp::balance::{gravito_inertial_wrench, STANDARD_GRAVITY};
+    let floor = Plane::horizontal(0.0);
+    let p = Pipeline::with_footprints(vec![floor], vec![foot()], 5.0)
+        .unwrap()
+        .with_friction(vec![Some(0.5)])
+        .with_zmp_area(vec![Some(0.5)]);
+    let soles = [Some(Pose::translation(0.0, 0.1, 0.0))];
+    let w = Ok(Wrench::force_at(
+        Vec3::new(100.0, 0.0, 400.0),
+        Point3::new(0.0, 0.1, 0.0),
+    ));
+    let gi = Ok(gravito_inertial_wrench(
+        40.0,
+        Point3::new(0.0, 0.1, 0.8),
+        Vec3::new(2.5, 0.0, 0.0),
+        Vec3::zeros(),
+        STANDARD_GRAVITY,
+    ));
+    let mut contacts = [ContactResult::EMPTY; 1];
+    let mut reference = floor;
+    let s = run_sample(&p, 0, 0.0, &[w], &gi, &soles, &mut contacts, &mut reference);
+    let c = contacts[0];
+    assert!((c.friction_usage.unwrap() - 0.5).abs() < 1e-12);
+    // Inner pyramid μ' = 0.354 > 100/400: inside the cone.
+    assert!(c.cwc_margin.unwrap() > 0.0);
+    assert_eq!(s.dcm, Err(Status::MissingData)); // no CoM velocity
+    let v = Ok(Vec3::new(0.2, 0.0, 0.0));
+    let input = SampleInput {
+        index: 0,
+        time: 0.0,
+        wrenches: &[w],
+        gravito_inertial: &gi,
+        com_velocity: &v,
+        soles: &soles,
+        double_support: None,
+    };
+    let (dcm, margin) = p.capture_point_step(&input, s.loaded, &s.plane);
+    let full = p.sample(&input, &mut contacts, &mut reference);
+    assert_eq!((full.dcm, full.dcm_margin), (dcm, margin));
+    // The support area (high enough friction: the footprint) gives the same margin here.
+    let area = p.zmp_area_step(&full, &input, &mut p.area_workspace());
+    assert!((area.dcm.unwrap() - margin.unwrap()).abs() < 1e-9);
+    let x = 0.2 * (0.8f64 / 9.81).sqrt();
+    assert!((dcm.unwrap().x - x).abs() < 1e-12 && dcm.unwrap().z == 0.0);
+    assert!((margin.unwrap() - (0.1 - x).min(0.05)).abs() < 1e-12);
+    // Unloaded: the CoP's status; no friction: no_friction.
+    let light = Ok(Wrench::force_at(
+        Vec3::new(0.0, 0.0, 1.0),
+        Point3::new(0.0, 0.1, 0.0),
+    ));
+    run_sample(
+        &p,
+        0,
+        0.0,
+        &[light],
+        &gi,
+        &soles,
+        &mut contacts,
+        &mut reference,
+    );
+    assert_eq!(contacts[0].friction_usage, Err(Status::NoContact));
+    let q = Pipeline::with_footprints(vec![floor], vec![foot()], 5.0)
+        .unwrap()
+        .with_friction(vec![None]);
+    run_sample(&q, 0, 0.0, &[w], &gi, &soles, &mut contacts, &mut reference);
+    assert_eq!(contacts[0].friction_usage, Err(Status::NoFriction));
+    let r = Pipeline::with_footprints(vec![floor], vec![foot()], 5.0).unwrap();
+    run_sample(&r, 0, 0.0, &[w], &gi, &soles, &mut contacts, &mut reference);
+    assert_eq!(contacts[0].cwc_margin, Err(Status::NotRequested));
+    // Slipping: 250 N tangential.
+    let slip = Ok(Wrench::force_at(
+        Vec3::new(0.0, 250.0, 400.0),
+        Point3::new(0.0, 0.1, 0.0),
+    ));
+    run_sample(
+        &p,
+        0,
+        0.0,
+        &[slip],
+        &gi,
+        &soles,
+        &mut contacts,
+        &mut reference,
+    );
+    assert!((contacts[0].friction_usage.unwrap() - 1.25).abs() < 1e-12);
+    assert!(contacts[0].cwc_margin.unwrap() < 0.0);
+}
+
+/// A slipping contact (friction usage > 1) is counted and flagged in the CLI summary; the worst
+/// usage and CWC margin instants are reported.
+#[test]
+fn slipping_is_flagged_in_the_summary() {
+    let names = vec!["left".to_string()];
+    let time = [0.0, 0.01, 0.02];
+    let mut b = SummaryBuilder::new("slip", "", "slip.toml", &time, &names);
+    let p = Pipeline::with_footprints(vec![Plane::horizontal(0.0)], vec![foot()], 5.0)
+        .unwrap()
+        .with_friction(vec![Some(0.5)]);
+    let soles = [Some(Pose::identity())];
+    let mut contacts = [ContactResult::EMPTY; 1];
+    let mut reference = Plane::horizontal(0.0);
+    for (i, (t, ft)) in [(0.0, 50.0), (0.01, 300.0), (0.02, 260.0)]
+        .into_iter()
+        .enumerate()
+    {
+        let w = Ok(Wrench::force_at(
+            Vec3::new(ft, 0.0, 400.0),
+            Point3::origin(),
+        ));
+        let s = run_sample(
+            &p,
+            i,
+            t,
+            &[w],
+            &Err(Status::NoBody),
+            &soles,
+            &mut contacts,
+            &mut reference,
+        );
+        b.add(&s, &contacts);
+    }
+    let summary = b.finish();
+    let c = &summary.contacts[0];
+    assert_eq!(c.slipping_samples, 2);
+    assert_eq!(c.first_slip_time, Some(0.01));
+    let u = c.max_friction_usage.unwrap();
+    assert!((u.max - 1.5).abs() < 1e-12 && u.time == 0.01);
+    assert_eq!(c.min_cwc_margin.unwrap().time, 0.01);
+    let text = summary.to_text();
+    assert!(text.contains("SLIPPING: left"), "{text}");
+    assert!(text.contains("friction usage"), "{text}");
+}
+
+/// One sample of `p` (no CoM velocity: the capture point is `missing_data`).
+#[allow(clippy::too_many_arguments)]
+fn run_sample(
+    p: &Pipeline,
+    index: usize,
+    time: f64,
+    wrenches: &[Result<Wrench, Status>],
+    gravito_inertial: &Result<Wrench, Status>,
+    soles: &[Option<Pose>],
+    contacts: &mut [ContactResult],
+    reference: &mut Plane,
+) -> copzmp::analysis::pipeline::SampleResult {
+    let input = SampleInput {
+        index,
+        time,
+        wrenches,
+        gravito_inertial,
+        com_velocity: &Err(Status::MissingData),
+        soles,
+        double_support: None,
+    };
+    p.sample(&input, contacts, reference)
 }

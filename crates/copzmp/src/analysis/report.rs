@@ -139,6 +139,18 @@ fn summary_rows(summary: &Summary) -> Vec<(String, String)> {
                 |m| at(mm(m.min), m.time),
             ),
         ),
+        (
+            "minimum capture-point (DCM) margin to the support polygon".into(),
+            summary
+                .min_dcm_margin
+                .map_or("—".into(), |m| at(mm(m.min), m.time)),
+        ),
+        (
+            "minimum capture-point margin to the ZMP support area".into(),
+            summary
+                .min_dcm_area_margin
+                .map_or("—".into(), |m| at(mm(m.min), m.time)),
+        ),
     ];
     for c in &summary.contacts {
         rows.push((
@@ -150,6 +162,28 @@ fn summary_rows(summary: &Summary) -> Vec<(String, String)> {
                 c.max_normal_force.map_or("—".into(), newtons)
             ),
         ));
+        if let Some(u) = c.max_friction_usage {
+            rows.push((
+                format!("{}: max friction usage |f_t|/(μ f_n)", c.name),
+                at(fixed(u.max, 3), u.time),
+            ));
+        }
+        if let Some(m) = c.min_cwc_margin {
+            rows.push((
+                format!("{}: minimum CWC margin", c.name),
+                at(fixed(m.min, 4), m.time),
+            ));
+        }
+        if c.slipping_samples > 0 {
+            rows.push((
+                format!("⚠ {} SLIPPING", c.name),
+                format!(
+                    "friction usage > 1 in {} samples, first at t = {}",
+                    c.slipping_samples,
+                    c.first_slip_time.map_or("?".to_owned(), seconds)
+                ),
+            ));
+        }
     }
     for (q, reasons) in &summary.undefined {
         let reasons: Vec<_> = reasons

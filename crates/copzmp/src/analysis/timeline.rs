@@ -40,7 +40,7 @@ const FORCE_QUANTUM: f64 = 1e-2;
 /// The time series of the page: `(key, label, unit kind)`; the unit kind is `m`, `N` or `rad`
 /// (SI, converted to mm, N and degrees by the page). Positions are rounded to 0.01 mm; the
 /// others (small by nature: distance, margins, residual, angle) to four significant digits.
-pub const SERIES: [(&str, &str, &str); 13] = [
+pub const SERIES: [(&str, &str, &str); 14] = [
     ("cop.x", "CoP / pseudo-CoP-ZMP x", "m"),
     ("cop.y", "CoP / pseudo-CoP-ZMP y", "m"),
     ("zmp.x", "ZMP (model) x", "m"),
@@ -52,6 +52,7 @@ pub const SERIES: [(&str, &str, &str); 13] = [
     ("distance", "CoP–ZMP distance", "m"),
     ("margin", "CoP margin to the support polygon", "m"),
     ("zmp_area_margin", "ZMP margin to the ZMP support area", "m"),
+    ("dcm_margin", "DCM margin to the support polygon", "m"),
     ("force_residual", "force residual |R^c + R^gi|", "N"),
     ("honda.angle", "Honda violation angle", "rad"),
 ];
@@ -428,13 +429,11 @@ impl Timeline {
                 "label": "max Honda violation angle", "value": h.max, "unit": "rad"}),
             );
         }
-        for key in ["dcm_margin", "min_dcm_margin"] {
-            if let Some(m) = summary_value.get(key) {
-                if let (Some(t), Some(v)) = (m.get("time"), m.get("min")) {
-                    marks.push(serde_json::json!({"t": t, "kind": "worst", "key": key,
-                        "label": "min capture-point margin", "value": v, "unit": "m"}));
-                }
-            }
+        if let Some(m) = &summary.min_dcm_margin {
+            marks.push(
+                serde_json::json!({"t": m.time, "kind": "worst", "key": "dcm_margin",
+                "label": "min capture-point margin", "value": m.min, "unit": "m"}),
+            );
         }
         marks.extend(events(&summary_value));
         let colors: serde_json::Map<String, Value> = COLORS
@@ -467,7 +466,7 @@ impl Sink for Timeline {
     /// pipeline computes it).
     fn sample(&mut self, v: &SampleView<'_>) -> std::io::Result<()> {
         let (s, ws, pipeline) = (v.result, v.workspace, v.pipeline);
-        self.add(s, v.contacts, &ws.soles, None, || {
+        self.add(s, v.contacts, &ws.soles, s.dcm.ok(), || {
             pipeline.support_polygon(s.loaded, &ws.soles, &s.plane)
         });
         if let Some(friction) = pipeline.zmp_area_friction() {
@@ -522,6 +521,7 @@ fn sample_values(s: &SampleResult, capture_point: Option<Point3>) -> [Option<f64
         s.agreement.ok().map(|a| a.distance),
         s.margin.ok(),
         s.zmp_area_margin.ok(),
+        s.dcm_margin.ok(),
         s.agreement.ok().map(|a| a.force_residual.norm()),
         honda.map(|h| h.violation_angle),
     ]
@@ -569,6 +569,9 @@ mod tests {
             }),
             margin: Ok(0.04),
             zmp_area_margin: Err(Status::NotRequested),
+            dcm: Err(Status::NotRequested),
+            dcm_margin: Err(Status::NotRequested),
+            dcm_area_margin: Err(Status::NotRequested),
         }
     }
 
@@ -585,6 +588,7 @@ mod tests {
             cop: Ok(Point3::new(0.0, 0.1, 0.0)),
             free_moment: Ok(0.0),
             loaded: true,
+            ..ContactResult::EMPTY
         }; 2];
         for i in 0..n {
             let s = sample(i, if i == spike_at { 0.05 } else { 0.0 });

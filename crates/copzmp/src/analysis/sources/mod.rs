@@ -121,6 +121,9 @@ pub struct BodyWorkspace {
     pub data: Option<Data>,
     /// Joint state of a model body.
     pub state: Option<State>,
+    /// The CoM velocity of the sample, m/s, world, when [`BodySource::gravito_inertial`] could
+    /// compute it (for the capture point); reset to `None` before each sample.
+    pub com_velocity: Option<Vec3>,
 }
 
 /// What a body source writes besides the gravito-inertial wrench: the model kinematics of the

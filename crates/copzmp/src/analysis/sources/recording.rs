@@ -66,6 +66,10 @@ pub struct Workspace {
     pub wrenches: Vec<Result<Wrench, Status>>,
     /// The gravito-inertial wrench.
     pub gravito_inertial: Result<Wrench, Status>,
+    /// The CoM velocity, m/s, world (for the capture point): from the model's kinematics, the
+    /// segments' centroidal dynamics, or a CoM file's `com.vx com.vy com.vz` columns (central
+    /// differences of `com.x com.y com.z` when it has none).
+    pub com_velocity: Result<Vec3, Status>,
     /// `world_from_sole` of each contact, when known (model kinematics).
     pub soles: Vec<Option<Pose>>,
     /// Pose and motion of each contact's sensor frame (F/T), when known.
@@ -253,6 +257,7 @@ impl Recording {
                 .map_or_else(BodyWorkspace::default, |b| b.workspace()),
             wrenches: vec![Err(Status::MissingData); k],
             gravito_inertial: Err(Status::NoBody),
+            com_velocity: Err(Status::NoBody),
             soles: self.fixed_soles.clone(),
             sensors: vec![None; k],
         }
@@ -261,6 +266,7 @@ impl Recording {
     /// Fills `ws` with sample `sample`: the gravito-inertial wrench (with a model: its
     /// kinematics, the sole and sensor poses), then every contact wrench. Allocates nothing.
     pub fn load_sample(&self, sample: usize, ws: &mut Workspace) {
+        ws.body.com_velocity = None;
         ws.gravito_inertial = match &self.body {
             Some(body) => body.gravito_inertial(
                 sample,
@@ -280,6 +286,12 @@ impl Recording {
                 *sole = *fixed;
             }
         }
+        ws.com_velocity = match (&ws.gravito_inertial, ws.body.com_velocity) {
+            (Err(e), _) => Err(*e),
+            (Ok(_), Some(v)) if crate::spatial::is_finite3(&v) => Ok(v),
+            (Ok(_), Some(_)) => Err(Status::NonFinite),
+            (Ok(_), None) => Err(Status::MissingData),
+        };
         for c in 0..self.contacts.len() {
             ws.wrenches[c] = self.contact_wrench(c, sample, ws);
         }

@@ -68,7 +68,7 @@ impl BodySource for SegmentBody {
         &self,
         sample: usize,
         _tables: &[Table],
-        _ws: &mut BodyWorkspace,
+        ws: &mut BodyWorkspace,
         _frames: &mut ContactFrames<'_>,
     ) -> Result<Wrench, Status> {
         if sample >= self.motion.len() {
@@ -78,6 +78,7 @@ impl BodySource for SegmentBody {
             .model
             .centroidal(self.motion.sample(sample))
             .map_err(|_| Status::NonFinite)?;
+        ws.com_velocity = Some(c.com_velocity);
         let gi = gravito_inertial_wrench(
             c.mass,
             c.com,
