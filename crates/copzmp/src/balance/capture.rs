@@ -74,7 +74,7 @@ pub fn capture_point(
     if !(height > 0.0) {
         return Err(Undefined::ComNotAbovePlane { height });
     }
-    let omega = (g / height).sqrt();
+    let omega = <f64 as nalgebra::ComplexField>::sqrt(g / height);
     let dcm = com + com_velocity / omega;
     let point = dcm - n * n.dot(&(dcm - plane.point));
     Ok(CapturePoint {

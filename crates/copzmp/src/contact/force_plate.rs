@@ -468,7 +468,7 @@ impl CoplanarTolerance {
     /// assert!(!CoplanarTolerance::default().holds(&a, &Plane::horizontal(0.1)));
     /// ```
     pub fn holds(&self, a: &Plane, b: &Plane) -> bool {
-        a.normal.dot(&b.normal) >= self.angle.cos()
+        a.normal.dot(&b.normal) >= <f64 as nalgebra::ComplexField>::cos(self.angle)
             && a.signed_distance(&b.point).abs() <= self.distance
     }
 }
