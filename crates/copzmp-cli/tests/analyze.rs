@@ -8,6 +8,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+mod common;
+use common::{c3d_bytes, Param};
+
 const G: f64 = 9.81;
 /// Closed-form expectations are met to rounding: 1e-9 m is ~1e7 ulps of the 0.1 m coordinates,
 /// far above the few-ulp error of eqs. (13), (20), (25)–(35), far below any physical effect.
@@ -970,11 +973,7 @@ fn segment_model_body() {
 /// channels (Fx Fy Fz Mx My Mz, scale 1, offset 0) are `fz(k)` on Fz and zero elsewhere, at
 /// `spf` analog samples per frame.
 fn synthetic_c3d(frames: usize, spf: usize, point_rate: f32, fz: impl Fn(usize) -> f32) -> Vec<u8> {
-    enum V {
-        I(Vec<i16>),
-        F(Vec<f32>),
-        C(&'static [u8]),
-    }
+    use Param as V;
     let channels = 6usize;
     let params: Vec<(i8, &str, Vec<u8>, V)> = vec![
         (-1, "POINT", vec![], V::I(vec![])),
@@ -1003,61 +1002,13 @@ fn synthetic_c3d(frames: usize, spf: usize, point_rate: f32, fz: impl Fn(usize) 
         (3, "CHANNEL", vec![6, 1], V::I((1..=6).collect())),
         (3, "ZERO", vec![2], V::I(vec![0, 0])),
     ];
-    let mut p = vec![1u8, 0x50, 0, 84];
-    for (group, name, dims, val) in &params {
-        let mut body = Vec::new();
-        if *group > 0 {
-            let (kind, data): (i8, Vec<u8>) = match val {
-                V::I(v) => (2, v.iter().flat_map(|x| x.to_le_bytes()).collect()),
-                V::F(v) => (4, v.iter().flat_map(|x| x.to_le_bytes()).collect()),
-                V::C(v) => (-1, v.to_vec()),
-            };
-            body.push(kind as u8);
-            body.push(dims.len() as u8);
-            body.extend(dims);
-            body.extend(data);
+    c3d_bytes(&params, channels, spf, frames, point_rate, |k, c| {
+        if c == 2 {
+            fz(k)
+        } else {
+            0.0
         }
-        body.push(0);
-        p.push(name.len() as u8);
-        p.push(*group as u8);
-        p.extend(name.as_bytes());
-        p.extend((2 + body.len() as i16).to_le_bytes());
-        p.extend(body);
-    }
-    p.extend([0, 0]);
-    let blocks = p.len().div_ceil(512);
-    p[2] = blocks as u8;
-    p.resize(blocks * 512, 0);
-    let mut h = vec![0u8; 512];
-    h[0] = 2;
-    h[1] = 0x50;
-    let mut put =
-        |word: usize, b: &[u8]| h[2 * (word - 1)..2 * (word - 1) + b.len()].copy_from_slice(b);
-    put(2, &1i16.to_le_bytes());
-    put(3, &((channels * spf) as i16).to_le_bytes());
-    put(4, &1i16.to_le_bytes());
-    put(5, &(frames as i16).to_le_bytes());
-    put(6, &10i16.to_le_bytes());
-    put(7, &(-1.0f32).to_le_bytes());
-    put(9, &((2 + blocks) as i16).to_le_bytes());
-    put(10, &(spf as i16).to_le_bytes());
-    put(11, &point_rate.to_le_bytes());
-    let mut out = h;
-    out.extend(p);
-    for f in 0..frames {
-        for v in [100.0f32, 200.0, 900.0, 0.0] {
-            out.extend(v.to_le_bytes());
-        }
-        for s in 0..spf {
-            let k = f * spf + s;
-            for c in 0..channels {
-                let v = if c == 2 { fz(k) } else { 0.0 };
-                out.extend(v.to_le_bytes());
-            }
-        }
-    }
-    out.resize(out.len().div_ceil(512) * 512, 0);
-    out
+    })
 }
 
 /// A force plate of a C3D file (1 kHz) under a segment-model body at rest (100 Hz): the plate

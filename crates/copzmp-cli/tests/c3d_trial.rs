@@ -8,6 +8,9 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+mod common;
+use common::{c3d_bytes, Param};
+
 /// Analog rate of the synthetic file, Hz (5 samples per 100 Hz frame).
 const RATE: f64 = 500.0;
 const FRAMES: usize = 100;
@@ -66,11 +69,7 @@ fn load(k: usize) -> [Option<(f64, [f64; 2], f64)>; 2] {
 /// about the surface centre), `PROCESSING:Bodymass` 61.2 kg when `bodymass`, and no plates at all
 /// when `plates` is false.
 fn two_plate_c3d(plates: bool, bodymass: bool) -> Vec<u8> {
-    enum V {
-        I(Vec<i16>),
-        F(Vec<f32>),
-        C(&'static [u8]),
-    }
+    use Param as V;
     let channels = 12usize;
     let mut params: Vec<(i8, &str, Vec<u8>, V)> = vec![
         (-1, "POINT", vec![], V::I(vec![])),
@@ -104,68 +103,16 @@ fn two_plate_c3d(plates: bool, bodymass: bool) -> Vec<u8> {
         params.push((-4, "PROCESSING", vec![], V::I(vec![])));
         params.push((4, "Bodymass", vec![], V::F(vec![61.2])));
     }
-    let mut p = vec![1u8, 0x50, 0, 84];
-    for (group, name, dims, val) in &params {
-        let mut body = Vec::new();
-        if *group > 0 {
-            let (kind, data): (i8, Vec<u8>) = match val {
-                V::I(v) => (2, v.iter().flat_map(|x| x.to_le_bytes()).collect()),
-                V::F(v) => (4, v.iter().flat_map(|x| x.to_le_bytes()).collect()),
-                V::C(v) => (-1, v.to_vec()),
-            };
-            body.push(kind as u8);
-            body.push(dims.len() as u8);
-            body.extend(dims);
-            body.extend(data);
-        }
-        body.push(0);
-        p.push(name.len() as u8);
-        p.push(*group as u8);
-        p.extend(name.as_bytes());
-        p.extend((2 + body.len() as i16).to_le_bytes());
-        p.extend(body);
-    }
-    p.extend([0, 0]);
-    let blocks = p.len().div_ceil(512);
-    p[2] = blocks as u8;
-    p.resize(blocks * 512, 0);
-    let mut h = vec![0u8; 512];
-    h[0] = 2;
-    h[1] = 0x50;
-    let mut put =
-        |word: usize, b: &[u8]| h[2 * (word - 1)..2 * (word - 1) + b.len()].copy_from_slice(b);
-    put(2, &1i16.to_le_bytes());
-    put(3, &((channels * SPF) as i16).to_le_bytes());
-    put(4, &1i16.to_le_bytes());
-    put(5, &(FRAMES as i16).to_le_bytes());
-    put(6, &10i16.to_le_bytes());
-    put(7, &(-1.0f32).to_le_bytes());
-    put(9, &((2 + blocks) as i16).to_le_bytes());
-    put(10, &(SPF as i16).to_le_bytes());
-    put(11, &100.0f32.to_le_bytes());
-    let mut out = h;
-    out.extend(p);
-    for f in 0..FRAMES {
-        for v in [100.0f32, 200.0, 900.0, 0.0] {
-            out.extend(v.to_le_bytes());
-        }
-        for s in 0..SPF {
-            for plate in load(f * SPF + s) {
-                // Plate axes from these CORNERS: x = lab x, y = −lab y, z = −lab z (down).
-                // Lab force (0, 0, W) at centre + (a, b) with free moment τ about +z: lab moment
-                // about the centre (b W, −a W, τ), N·m; in plate axes (b W, a W, −τ), N·mm.
-                let ch = match plate {
-                    Some((w, [a, b], tau)) => [0.0, 0.0, -w, b * w * 1e3, a * w * 1e3, -tau * 1e3],
-                    None => [0.0; 6],
-                };
-                for v in ch {
-                    out.extend((v as f32).to_le_bytes());
-                }
-            }
-        }
-    }
-    out.resize(out.len().div_ceil(512) * 512, 0);
-    out
+    c3d_bytes(&params, channels, SPF, FRAMES, 100.0, |k, c| {
+        // Plate axes from these CORNERS: x = lab x, y = −lab y, z = −lab z (down). Lab force
+        // (0, 0, W) at centre + (a, b) with free moment τ about +z: lab moment about the centre
+        // (b W, −a W, τ), N·m; in plate axes (b W, a W, −τ), N·mm.
+        let ch = match load(k)[c / 6] {
+            Some((w, [a, b], tau)) => [0.0, 0.0, -w, b * w * 1e3, a * w * 1e3, -tau * 1e3],
+            None => [0.0; 6],
+        };
+        ch[c % 6] as f32
+    })
 }
 
 struct Csv {

@@ -1,0 +1,78 @@
+//! Helpers shared by the CLI tests: a minimal C3D writer (Intel, float storage, C3D User Guide
+//! layout) for files whose every number the test knows.
+
+/// The value of a C3D parameter.
+pub enum Param {
+    /// 16-bit integers.
+    I(Vec<i16>),
+    /// 32-bit floats.
+    F(Vec<f32>),
+    /// Characters.
+    C(&'static [u8]),
+}
+
+/// A C3D file: `params` as `(group id, name, dimensions, value)` (a negative id declares the
+/// group), one marker at (100, 200, 900) mm in every frame, and `channels` analog channels at
+/// `spf` samples per frame whose value at analog sample `k`, channel `c`, is `analog(k, c)`.
+pub fn c3d_bytes(
+    params: &[(i8, &str, Vec<u8>, Param)],
+    channels: usize,
+    spf: usize,
+    frames: usize,
+    point_rate: f32,
+    analog: impl Fn(usize, usize) -> f32,
+) -> Vec<u8> {
+    let mut p = vec![1u8, 0x50, 0, 84];
+    for (group, name, dims, val) in params {
+        let mut body = Vec::new();
+        if *group > 0 {
+            let (kind, data): (i8, Vec<u8>) = match val {
+                Param::I(v) => (2, v.iter().flat_map(|x| x.to_le_bytes()).collect()),
+                Param::F(v) => (4, v.iter().flat_map(|x| x.to_le_bytes()).collect()),
+                Param::C(v) => (-1, v.to_vec()),
+            };
+            body.push(kind as u8);
+            body.push(dims.len() as u8);
+            body.extend(dims);
+            body.extend(data);
+        }
+        body.push(0);
+        p.push(name.len() as u8);
+        p.push(*group as u8);
+        p.extend(name.as_bytes());
+        p.extend((2 + body.len() as i16).to_le_bytes());
+        p.extend(body);
+    }
+    p.extend([0, 0]);
+    let blocks = p.len().div_ceil(512);
+    p[2] = blocks as u8;
+    p.resize(blocks * 512, 0);
+    let mut h = vec![0u8; 512];
+    h[0] = 2;
+    h[1] = 0x50;
+    let mut put =
+        |word: usize, b: &[u8]| h[2 * (word - 1)..2 * (word - 1) + b.len()].copy_from_slice(b);
+    put(2, &1i16.to_le_bytes());
+    put(3, &((channels * spf) as i16).to_le_bytes());
+    put(4, &1i16.to_le_bytes());
+    put(5, &(frames as i16).to_le_bytes());
+    put(6, &10i16.to_le_bytes());
+    put(7, &(-1.0f32).to_le_bytes());
+    put(9, &((2 + blocks) as i16).to_le_bytes());
+    put(10, &(spf as i16).to_le_bytes());
+    put(11, &point_rate.to_le_bytes());
+    let mut out = h;
+    out.extend(p);
+    for f in 0..frames {
+        for v in [100.0f32, 200.0, 900.0, 0.0] {
+            out.extend(v.to_le_bytes());
+        }
+        for s in 0..spf {
+            for c in 0..channels {
+                out.extend(analog(f * spf + s, c).to_le_bytes());
+            }
+        }
+    }
+    out.resize(out.len().div_ceil(512) * 512, 0);
+    out
+}
