@@ -19,7 +19,7 @@
 //! - [`gait_events`]: foot strike and foot off from a contact's normal force (hysteresis,
 //!   minimum durations, unzeroed offsets).
 //! - [`segments`]: whole-body quantities of a segment model (`SegmentModel::centroidal`).
-//! - [`zmp_series`]: the model ZMP over a whole motion (its CSV writer is `crate::io::zmp_csv`).
+//! - [`zmp_series`]: the model ZMP over a whole motion (its CSV writer is `io::zmp_csv`).
 
 pub mod centroidal;
 pub mod com;

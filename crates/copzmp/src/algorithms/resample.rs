@@ -2,7 +2,7 @@
 //! forces and moments, spherical linear interpolation (slerp) for orientations; a status, never
 //! an extrapolation, for instants outside a signal's span or inside a gap of it.
 //!
-//! Used by the ROS 2 bag reader (`crate::io::mcap`), where each topic has its own rate and
+//! Used by the ROS 2 bag reader (`io::mcap`), where each topic has its own rate and
 //! jitter and the analysis needs every quantity at the motion's instants. The two steps are
 //! separate so that one topic's brackets serve all its columns:
 //!

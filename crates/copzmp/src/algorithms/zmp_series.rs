@@ -1,6 +1,6 @@
 //! The model ZMP over a whole motion: per sample the whole-body quantities of eqs. (8)–(9)
 //! (mass, CoM, `a_G`, `dH_G/dt`), the gravito-inertial wrench and the ZMP on a plane (eq. 20).
-//! The CSV writer of `copzmp zmp` is `crate::io::zmp_csv`.
+//! The CSV writer of `copzmp zmp` is `io::zmp_csv`.
 //!
 //! The per-sample path allocates nothing; a sample whose ZMP is undefined (flight, a plane
 //! parallel to `R^gi`) is kept with its [`Undefined`] reason, never dropped and never NaN.

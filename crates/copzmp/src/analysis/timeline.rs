@@ -404,37 +404,45 @@ impl Timeline {
             .filter(|s| s.2 != Phase::Single)
             .map(|s| serde_json::json!([s.0, s.1, phase_code(s.2)]))
             .collect();
-        let mut marks = Vec::new();
-        if let Some(d) = &summary.cop_zmp_distance {
-            marks.push(
-                serde_json::json!({"t": d.time, "kind": "worst", "key": "distance",
-                "label": "max CoP–ZMP distance", "value": d.max, "unit": "m"}),
-            );
-        }
-        if let Some(m) = &summary.min_margin {
-            marks.push(
-                serde_json::json!({"t": m.time, "kind": "worst", "key": "margin",
-                "label": "min CoP margin", "value": m.min, "unit": "m"}),
-            );
-        }
-        if let Some(m) = &summary.min_zmp_area_margin {
-            marks.push(
-                serde_json::json!({"t": m.time, "kind": "worst", "key": "zmp_area_margin",
-                "label": "min ZMP support-area margin", "value": m.min, "unit": "m"}),
-            );
-        }
-        if let Some(h) = &summary.honda_violation_angle {
-            marks.push(
-                serde_json::json!({"t": h.time, "kind": "worst", "key": "honda.angle",
-                "label": "max Honda violation angle", "value": h.max, "unit": "rad"}),
-            );
-        }
-        if let Some(m) = &summary.min_dcm_margin {
-            marks.push(
-                serde_json::json!({"t": m.time, "kind": "worst", "key": "dcm_margin",
-                "label": "min capture-point margin", "value": m.min, "unit": "m"}),
-            );
-        }
+        // The summary's worst instants: (time, value) of each, key, label, unit.
+        let peak = |p: &Option<super::summary::Peak>| p.as_ref().map(|p| (p.time, p.max));
+        let low = |l: &Option<super::summary::Low>| l.as_ref().map(|l| (l.time, l.min));
+        let worst = [
+            (
+                peak(&summary.cop_zmp_distance),
+                "distance",
+                "max CoP–ZMP distance",
+                "m",
+            ),
+            (low(&summary.min_margin), "margin", "min CoP margin", "m"),
+            (
+                low(&summary.min_zmp_area_margin),
+                "zmp_area_margin",
+                "min ZMP support-area margin",
+                "m",
+            ),
+            (
+                peak(&summary.honda_violation_angle),
+                "honda.angle",
+                "max Honda violation angle",
+                "rad",
+            ),
+            (
+                low(&summary.min_dcm_margin),
+                "dcm_margin",
+                "min capture-point margin",
+                "m",
+            ),
+        ];
+        let mut marks: Vec<Value> = worst
+            .into_iter()
+            .filter_map(|(tv, key, label, unit)| {
+                tv.map(|(t, value)| {
+                    serde_json::json!({"t": t, "kind": "worst", "key": key,
+                    "label": label, "value": value, "unit": unit})
+                })
+            })
+            .collect();
         marks.extend(events(&summary_value));
         let colors: serde_json::Map<String, Value> = COLORS
             .iter()

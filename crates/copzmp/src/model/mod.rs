@@ -325,7 +325,7 @@ pub(crate) struct BodyConst {
 
 /// The immutable model: bodies in topological order, moving joints (one coordinate each), named
 /// frames, total mass. Build it from a URDF ([`Model::from_urdf_file`], read by
-/// [`crate::io::urdf`]), programmatically
+/// `io::urdf`), programmatically
 /// ([`ModelBuilder`]) or at random for tests ([`sample::random_model`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Model {

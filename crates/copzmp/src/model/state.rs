@@ -344,7 +344,7 @@ impl State {
 
 /// A joint-space motion sampled in time, as the algorithms see it: the sample times and a way to
 /// fill a reused [`State`] with sample `i`, allocation free. Implemented by the motion-file
-/// reader's `crate::io::motion::Motion`; the algorithms take `&impl JointMotion`, so they need
+/// reader's `io::motion::Motion`; the algorithms take `&impl JointMotion`, so they need
 /// no reader (floors: model < algorithms < io).
 pub trait JointMotion {
     /// Sample times, s.

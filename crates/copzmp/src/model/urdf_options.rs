@@ -1,4 +1,4 @@
-//! Options of the URDF reader ([`crate::io::urdf`]); plain data, so the model floor stays free of
+//! Options of the URDF reader (`io::urdf`); plain data, so the model floor stays free of
 //! parsing.
 
 use super::BaseJoint;
